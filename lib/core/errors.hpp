@@ -24,4 +24,12 @@ class SimulationError : public std::runtime_error {
   double time_;
 };
 
+/// An output that could not be written: a file or the standard output (a full disk, a
+/// file-size limit, no permission). The message names the file and the system's reason. The
+/// command stops: a run never claims a file it did not write.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace caliber
