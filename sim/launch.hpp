@@ -1,10 +1,8 @@
 #pragma once
-#include <cmath>
-#include <sstream>
-
-#include "lib/environment/atmosphere.hpp"
-#include "lib/io/config.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/environment/atmosphere.hpp"
+#include "lib/environment/rail.hpp"
+#include "lib/io/config.hpp"
 
 namespace caliber {
 
@@ -12,24 +10,21 @@ namespace caliber {
 /// models (and perturbed per Monte Carlo sample). SI.
 struct LaunchConditions {
   Atmosphere atmosphere;
-  double site_altitude = 0.0;   ///< [m] above sea level
-  double gravity = kStandardGravity;    ///< [m/s^2]
-  double rail_length = 0.0;     ///< [m]
-  double rail_elevation = 0.0;  ///< [rad] above the horizon
-  double rail_heading = 0.0;    ///< [rad] azimuth of the rail from the launch frame's X (6DOF)
-  double rail_friction = 0.0;   ///< dynamic friction coefficient
+  double site_altitude = 0.0;         ///< [m] above sea level
+  double gravity = kStandardGravity;  ///< [m/s^2]
+  double rail_length = 0.0;           ///< [m]
+  double rail_elevation = 0.0;        ///< [rad] above the horizon
+  double rail_heading = 0.0;   ///< [rad] azimuth of the rail from the launch frame's X (6DOF)
+  double rail_friction = 0.0;  ///< dynamic friction coefficient
 
   /// Throws SimulationError, in words, when the peak thrust [N] never exceeds the weight and
-  /// the rail friction along the rail for a lift-off mass [kg]: the rocket cannot leave it.
+  /// the rail friction along the rail for a lift-off mass [kg]: the rocket cannot leave it
+  /// (lib/environment/rail.hpp, the check the configuration makes too).
   void require_liftoff(double max_thrust, double liftoff_mass) const {
-    const double along_rail = liftoff_mass * gravity *
-                              (std::sin(rail_elevation) + rail_friction * std::cos(rail_elevation));
-    if (max_thrust > along_rail) return;
-    std::ostringstream msg;
-    msg << "the thrust (peak " << max_thrust
-        << " N) never exceeds the weight and rail friction along the rail (" << along_rail
-        << " N for " << liftoff_mass << " kg): the rocket cannot leave the rail";
-    throw SimulationError(msg.str(), 0.0);
+    if (const auto why =
+            liftoff_problem(max_thrust, liftoff_mass, gravity, rail_elevation, rail_friction)) {
+      throw SimulationError(*why, 0.0);
+    }
   }
 
   static LaunchConditions from_config(const Config& c) {

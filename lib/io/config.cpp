@@ -12,6 +12,7 @@
 #include "lib/core/errors.hpp"
 #include "lib/core/numbers.hpp"
 #include "lib/core/units.hpp"
+#include "lib/environment/rail.hpp"
 #include "lib/io/config_schema.hpp"
 #include "lib/io/drag_file.hpp"
 #include "lib/io/eng_file.hpp"
@@ -378,13 +379,9 @@ class Resolver {
       }
     }
     const double liftoff_mass = r.empty_mass + c_.motor.propellant_mass();
-    const double weight = liftoff_mass * c_.site.gravity;
-    if (c_.motor.max_thrust() <= weight * std::sin(c_.rail.elevation)) {
-      bad("motor", "the motor's peak thrust (" + with_unit(c_.motor.max_thrust(), "N") +
-                       ") does not exceed the rocket's weight along the rail (" +
-                       with_unit(weight * std::sin(c_.rail.elevation), "N") + " for " +
-                       with_unit(liftoff_mass, "kg") +
-                       " at lift-off): the rocket cannot leave the rail");
+    if (const auto why = liftoff_problem(c_.motor.max_thrust(), liftoff_mass, c_.site.gravity,
+                                         c_.rail.elevation, c_.rail.friction)) {
+      bad("motor", *why);
     }
   }
 
