@@ -1,13 +1,13 @@
 #include "app/commands.hpp"
 
 #include <filesystem>
-#include <iostream>
 
 #include "app/mpi_support.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
+#include "lib/io/output_file.hpp"
 #include "sim/flight2d.hpp"
 #include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
@@ -43,12 +43,6 @@ std::string integrator_label(const Config& c) {
   return "RK4, step " + format_number(c.simulation.step) + " s";
 }
 
-std::string fixed(double x, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
-}
-
 }  // namespace
 
 int run_sim(const SimOptions& options) {
@@ -81,15 +75,12 @@ int run_sim(const SimOptions& options) {
   }
   const std::string title = "caliber sim: " + config.name + " (" + config.source + ")\n" +
                             "model: " + model + ", " + integrator_label(config) + "; motor " +
-                            config.motor.name() + ", " + fixed(config.motor.total_impulse(), 1) +
-                            " N s in " + fixed(config.motor.burn_time(), 2) + " s";
+                            config.motor.name() + ", " +
+                            format_fixed("%.1f", config.motor.total_impulse()) + " N s in " +
+                            format_fixed("%.2f", config.motor.burn_time()) + " s";
   const std::vector<std::pair<std::string, std::string>> info{{"name", config.name},
                                                               {"model", six ? "6dof" : "2dof"}};
-  if (options.json) {
-    std::cout << format_json(rows, info);
-  } else {
-    std::cout << format_table(title, rows);
-  }
+  write_stdout(options.json ? format_json(rows, info) : format_table(title, rows));
   auto write_trajectory = [&](const std::filesystem::path& file) {
     if (six) {
       write_trajectory6d_csv(file, flight6.trajectory);
@@ -105,8 +96,8 @@ int run_sim(const SimOptions& options) {
     write_text_file(dir / "summary.json", format_json(rows, info));
     write_trajectory(dir / "trajectory.csv");
     if (!options.json) {
-      std::cout << "wrote " << dir.string()
-                << "/{summary.json,trajectory.csv,config.resolved.yaml}\n";
+      write_stdout("wrote " + dir.string() +
+                   "/{summary.json,trajectory.csv,config.resolved.yaml}\n");
     }
   }
   return 0;
@@ -121,14 +112,14 @@ int run_optimize_command(const OptimizeOptions& options) {
   const std::string dir = options.design.out.empty() ? "caliber-out/optimize" : options.design.out;
   const OptimizeOutcome outcome =
       run_optimize_study(config, !options.no_verify, options.stats, dir);
-  std::cout << outcome.text;
+  write_stdout(outcome.text);
   return outcome.feasible ? 0 : 1;
 }
 
 int run_derive_command(const DeriveOptions& options) {
   const Config config = source_of(options.design).load(overrides_of(options.design));
   const std::string dir = options.design.out.empty() ? "caliber-out/derive" : options.design.out;
-  std::cout << run_derive_study(config, options.impulse_points, options.mass_points, dir);
+  write_stdout(run_derive_study(config, options.impulse_points, options.mass_points, dir));
   return 0;
 }
 
@@ -149,8 +140,8 @@ int run_mc_command(const McOptions& options) {
   const std::string dir = options.design.out.empty() ? "caliber-out/mc" : options.design.out;
   if (options.replay) {
     if (*options.replay < 0) throw InputError("--replay: a sample index is >= 0");
-    std::cout << replay_monte_carlo_sample(source, overrides, study, settings,
-                                           static_cast<std::size_t>(*options.replay), dir);
+    write_stdout(replay_monte_carlo_sample(source, overrides, study, settings,
+                                           static_cast<std::size_t>(*options.replay), dir));
     return 0;
   }
   MpiSession mpi;
@@ -161,20 +152,20 @@ int run_mc_command(const McOptions& options) {
       mpi.size() > 1 ? std::function<std::vector<McSample>(std::vector<McSample>)>(
                            [&](std::vector<McSample> mine) { return mpi.gather(std::move(mine)); })
                      : nullptr);
-  if (mpi.rank() == 0) std::cout << text;
+  if (mpi.rank() == 0) write_stdout(text);
   return 0;
 }
 
 int run_design_command(const DesignOptions& options, int threads) {
   const std::string dir = options.out.empty() ? "caliber-out/design" : options.out;
-  std::cout << run_design_job(source_of(options), overrides_of(options), dir, threads).text;
+  write_stdout(run_design_job(source_of(options), overrides_of(options), dir, threads).text);
   return 0;  // the report is written; its verdict says whether the design meets the requirements
 }
 
 int run_response_command(const DesignOptions& options) {
   const Config config = source_of(options).load(overrides_of(options));
   const std::string dir = options.out.empty() ? "caliber-out/response" : options.out;
-  std::cout << run_response_study(config, dir);
+  write_stdout(run_response_study(config, dir));
   return 0;
 }
 
@@ -182,54 +173,43 @@ int run_sweep_command(const SweepOptions& options) {
   const ConfigSource source = source_of(options.design);
   const std::vector<Override> overrides = overrides_of(options.design);
   const Config base = source.load(overrides);
-  const SweepResult sweep =
-      run_sweep(source, overrides, {options.param, options.from, options.to, options.steps});
+  const SweepSpec spec{options.param, options.from, options.to, options.steps};
+  const SweepResult sweep = run_sweep(source, overrides, spec);
   const std::filesystem::path dir(options.design.out.empty() ? "caliber-out/sweep"
                                                              : options.design.out);
   const auto files = write_sweep(sweep, dir);
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(base));
-  int failed = 0;
-  std::cout << "caliber sweep: " << base.name << ", " << options.param << " from " << options.from
-            << " to " << options.to << " in " << options.steps << " values (2DOF)\n";
-  std::cout << "  " << options.param << (sweep.unit.empty() ? "" : " [" + sweep.unit + "]")
-            << "   apogee [m]   max speed [m/s]   max Mach   rail exit [m/s]\n";
-  for (const SweepPoint& p : sweep.points) {
-    if (!p.error.empty()) {
-      ++failed;
-      std::cout << "  " << format_number(p.value) << "   failed: " << p.error << "\n";
-      continue;
-    }
-    char line[160];
-    std::snprintf(line, sizeof line, "  %-12.6g %12.1f %17.2f %10.3f %17.2f\n", p.value,
-                  p.result.apogee, p.result.max_speed, p.result.max_mach, p.result.rail_exit_speed);
-    std::cout << line;
-  }
-  std::cout << "wrote";
-  for (const auto& f : files) std::cout << " " << f.string();
-  std::cout << " " << (dir / "config.resolved.yaml").string() << "\n";
+  std::string text = format_sweep_text(sweep, spec, base.name) + "wrote";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
+  for (const auto& f : files) text.append(" ").append(f.string());
+  text.append(" ").append((dir / "config.resolved.yaml").string()).append("\n");
+  std::size_t failed = 0;
+  for (const SweepPoint& p : sweep.points) failed += p.error.empty() ? 0 : 1;
   if (failed > 0) {
-    std::cout << failed << " of " << sweep.points.size() << " flights failed (reasons above)\n";
+    text += std::to_string(failed) + " of " + std::to_string(sweep.points.size()) +
+            " flights failed (reasons above)\n";
   }
-  return failed == static_cast<int>(sweep.points.size()) ? 1 : 0;
+  write_stdout(text);
+  return failed == sweep.points.size() ? 1 : 0;
 }
 
 int run_aero_command(const AeroOptions& options) {
   const Config config = source_of(options.design).load(overrides_of(options.design));
   const std::string dir = options.design.out.empty() ? "caliber-out/aero" : options.design.out;
-  std::cout << run_aero_study(config, options.datcom, dir);
+  write_stdout(run_aero_study(config, options.datcom, dir));
   return 0;
 }
 
 int run_fins_command(const DesignOptions& options) {
   const std::string dir = options.out.empty() ? "caliber-out/fins" : options.out;
-  std::cout << run_fin_sizing(source_of(options), overrides_of(options), dir).text;
+  write_stdout(run_fin_sizing(source_of(options), overrides_of(options), dir).text);
   return 0;
 }
 
 int run_config_reference_command(const std::string& out) {
   const std::string text = config_reference_markdown();
   if (out.empty()) {
-    std::cout << text;
+    write_stdout(text);
   } else {
     write_text_file(out, text);
   }

@@ -1,12 +1,15 @@
 // caliber: sizes a sounding rocket's motor and fins and checks the design.
 // A thin front end: parse the command line, call the library, map errors to exit codes
-// (0 ok, 1 failed, 2 bad usage or input).
+// (0 ok, 1 failed, 2 bad usage or input). An output that cannot be written (a file, or the
+// standard output itself) is a failure: exit 1 with the file named.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/io/config_schema.hpp"
+#include "lib/io/output_file.hpp"
 
 namespace {
 
@@ -157,7 +160,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    const int code = app.exit(e);  // --help and --version print to the standard output
     return code == 0 ? 0 : kExitUsage;
   }
 
@@ -172,6 +175,9 @@ int run(int argc, char** argv) {
     if (*derive_cmd) return caliber::cli::run_derive_command(derive);
     if (*mc_cmd) return caliber::cli::run_mc_command(mc);
     if (*reference_cmd) return caliber::cli::run_config_reference_command(reference_out);
+  } catch (const caliber::OutputError& e) {
+    std::cerr << "caliber: " << e.what() << "\n";
+    return kExitFailed;
   } catch (const caliber::InputError& e) {
     std::cerr << "caliber: " << e.what() << "\n";
     return kExitUsage;
@@ -187,4 +193,17 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return run(argc, argv); }
+int main(int argc, char** argv) {
+  // Beyond a file-size limit, a write then fails with EFBIG (reported with the file's name)
+  // instead of the signal ending the process without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const int code = run(argc, argv);
+  // Whatever is still buffered for the standard output must get there too.
+  try {
+    caliber::flush_stdout();
+  } catch (const caliber::OutputError& e) {
+    std::cerr << "caliber: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  return code;
+}

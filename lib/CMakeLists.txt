@@ -15,11 +15,12 @@ add_library(caliber_core
   environment/atmosphere.cpp
   io/config.cpp
   io/config_schema.cpp
+  io/csv.cpp
   io/schema_visitors.cpp
   io/datcom.cpp
   io/drag_file.cpp
   io/eng_file.cpp
-  io/uncertainty.cpp
+  io/output_file.cpp
   io/yaml_reader.cpp
   mass/airframe_mass.cpp
   mass/component.cpp

@@ -2,43 +2,48 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <mutex>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
-#include "lib/io/uncertainty.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/config_schema.hpp"
 
 namespace caliber {
 namespace {
 
 constexpr const char* kAeroNames[6] = {"C_X", "C_Y", "C_Z", "C_l", "C_m", "C_n"};
 
-double* field(Config& c, const std::string& path) {
-  RocketConfig& r = c.rocket;
-  if (path == "site.altitude") return &c.site.altitude;
-  if (path == "site.temperature_offset") return &c.site.temperature_offset;
-  if (path == "site.gravity") return &c.site.gravity;
-  if (path == "rail.length") return &c.rail.length;
-  if (path == "rail.elevation") return &c.rail.elevation;
-  if (path == "rail.friction") return &c.rail.friction;
-  if (path == "wind.speed") return &c.wind.speed;
-  if (path == "wind.heading") return &c.wind.heading;
-  if (path == "rocket.mass.empty") return &r.empty_mass;
-  if (path == "rocket.mass.cg.loaded") return &r.cg_loaded;
-  if (path == "rocket.mass.cg.empty") return &r.cg_empty;
-  if (path == "rocket.mass.inertia.loaded.roll") return &r.inertia_loaded.x();
-  if (path == "rocket.mass.inertia.loaded.pitch") return &r.inertia_loaded.y();
-  if (path == "rocket.mass.inertia.loaded.yaw") return &r.inertia_loaded.z();
-  if (path == "rocket.mass.inertia.empty.roll") return &r.inertia_empty.x();
-  if (path == "rocket.mass.inertia.empty.pitch") return &r.inertia_empty.y();
-  if (path == "rocket.mass.inertia.empty.yaw") return &r.inertia_empty.z();
-  return nullptr;
+// A drag curve times a factor (the aerodynamic error's C_X on a point mass). The monotone
+// Hermite interpolant is linear in the values, so this is the curve scaled exactly.
+DragCurve scaled(const DragCurve& d, double factor) {
+  if (factor == 1.0) return d;
+  std::vector<double> on = d.power_on(), off = d.power_off();
+  for (double& x : on) x *= factor;
+  for (double& x : off) x *= factor;
+  return DragCurve(d.mach(), std::move(on), std::move(off));
 }
 
 }  // namespace
+
+struct MonteCarloRunner::Scratch {
+  Scratch(const Config& design, const std::vector<Sampled>& sampled) : config(design) {
+    std::vector<SchemaField> fields = config_numbers(config);
+    for (const Sampled& s : sampled) {
+      targets.push_back(s.target == Target::number ? fields[s.field].value : nullptr);
+    }
+  }
+  // The addresses point into `config`: never copied or moved.
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+
+  Config config;
+  std::vector<double*> targets;  ///< per sampled parameter; null for the motor's values
+};
 
 const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
   static const std::array<McOutputInfo, kMcOutputCount> outputs{{
@@ -66,15 +71,57 @@ MonteCarloRunner::MonteCarloRunner(const Config& design, const MonteCarloConfig&
   sim.simulation.tolerance = study.tolerance;
   options6_ = Flight6DOptions::from_config(sim.simulation);
   options2_ = Flight2DOptions::from_config(sim.simulation);
-  if (study.model == FlightModel::rigid_body_6dof) {
-    nominal6_ = RigidBodyVehicle::from_config(design);
-  } else {
-    nominal2_ = PointMassVehicle::from_config(design);
-  }
+  const bool six = study.model == FlightModel::rigid_body_6dof;
+  // The sampled paths, found once in the schema: a plain number is set through its address in
+  // each sample's configuration; the motor's values rebuild the motor (see draw()).
+  Config probe = design_;
+  const std::vector<SchemaField> fields = config_numbers(probe);
   for (const UncertainParameter& p : study.parameters) {
+    const std::string where = "monte_carlo.parameters." + p.path + ": ";
+    Sampled s;
+    if (p.path == "motor.thrust") {
+      s = {Target::motor_thrust, 0, design_.motor.average_thrust()};
+    } else if (p.path == "motor.total_impulse") {
+      s = {Target::motor_impulse, 0, design_.motor.total_impulse()};
+    } else if (p.path == "motor.burn_time") {
+      s = {Target::motor_burn_time, 0, design_.motor.burn_time()};
+    } else if (p.path == "motor.propellant_mass") {
+      s = {Target::motor_propellant, 0, design_.motor.propellant_mass()};
+    } else {
+      const auto it = std::find_if(fields.begin(), fields.end(),
+                                   [&](const SchemaField& f) { return f.path == p.path; });
+      const bool cd = p.path == "aerodynamics.cd";
+      if (cd && design_.aero.drag_source != DragSource::constant) {
+        throw InputError(where + "the design's drag is " +
+                         (design_.aero.drag_source == DragSource::file
+                              ? "the C_D(Mach) file " + design_.aero.cd_file
+                              : std::string("caliber's build-up")) +
+                         ", not a constant C_D to vary; vary the aerodynamic error's C_X "
+                         "(aero_error) instead");
+      }
+      if (it == fields.end() || !it->value) {
+        throw InputError(where + "not a number of the design file");
+      }
+      if (!it->info.sampleable) {
+        throw InputError(where + "cannot be varied by a study (it would change the geometry)");
+      }
+      if (!it->active) throw InputError(where + "not in use in this design");
+      if (cd && six && !design_.aero.tables_file.empty()) {
+        throw InputError(where + "the 6DOF takes its axial force from the table file " +
+                         design_.aero.tables_file + ", not from aerodynamics.cd");
+      }
+      s = {Target::number, static_cast<std::size_t>(it - fields.begin()), *it->value};
+      cd_sampled_ = cd_sampled_ || cd;
+    }
+    sampled_.push_back(s);
     input_names_.push_back(p.path);
     input_units_.push_back(p.unit);
     input_factors_.push_back(p.unit.empty() ? 1.0 : 1.0 / unit_factor(p.unit, p.quantity));
+  }
+  if (six) {
+    nominal6_ = RigidBodyVehicle::from_config(design);
+  } else {
+    nominal2_ = PointMassVehicle::from_config(design);
   }
   if (study.aero_error) {
     for (const char* n : kAeroNames) {
@@ -85,42 +132,40 @@ MonteCarloRunner::MonteCarloRunner(const Config& design, const MonteCarloConfig&
   }
 }
 
-Config MonteCarloRunner::sample_config(std::size_t index, std::vector<double>& inputs,
-                                       std::array<double, 6>& aero) const {
+void MonteCarloRunner::draw(std::size_t index, Scratch& scratch, std::vector<double>& inputs,
+                            std::array<double, 6>& aero) const {
   SampleRandom rng(study_.seed, index);
-  Config c = design_;
+  Config& c = scratch.config;
   inputs.clear();
   // Motor values are collected and the motor rebuilt once: thrust and impulse sampled give
   // the burn time; impulse alone keeps the burn time (the framework's rule); thrust alone
   // keeps the impulse. Propellant follows the impulse at the design's specific impulse.
   std::optional<double> thrust, impulse, burn, propellant;
-  for (const UncertainParameter& p : study_.parameters) {
-    Distribution d = p.distribution;
-    double* target = field(c, p.path);
-    if (d.mean_is_nominal) {
-      if (target) d.a = *target;
-      if (p.path == "motor.thrust") d.a = design_.motor.average_thrust();
-      if (p.path == "motor.total_impulse") d.a = design_.motor.total_impulse();
-      if (p.path == "motor.burn_time") d.a = design_.motor.burn_time();
-      if (p.path == "motor.propellant_mass") d.a = design_.motor.propellant_mass();
-      if (p.path == "aerodynamics.cd") d.a = design_.aero.drag.cd(0.3, false);
-    }
+  for (std::size_t k = 0; k < sampled_.size(); ++k) {
+    const Sampled& s = sampled_[k];
+    Distribution d = study_.parameters[k].distribution;
+    if (d.mean_is_nominal) d.a = s.nominal;
     const double v = d.sample(rng);
     inputs.push_back(v);
-    if (target) {
-      *target = v;
-    } else if (p.path == "motor.thrust") {
-      thrust = v;
-    } else if (p.path == "motor.total_impulse") {
-      impulse = v;
-    } else if (p.path == "motor.burn_time") {
-      burn = v;
-    } else if (p.path == "motor.propellant_mass") {
-      propellant = v;
-    } else if (p.path == "aerodynamics.cd") {
-      c.aero.drag = DragCurve::constant(v);
+    switch (s.target) {
+      case Target::number:
+        *scratch.targets[k] = v;
+        break;
+      case Target::motor_thrust:
+        thrust = v;
+        break;
+      case Target::motor_impulse:
+        impulse = v;
+        break;
+      case Target::motor_burn_time:
+        burn = v;
+        break;
+      case Target::motor_propellant:
+        propellant = v;
+        break;
     }
   }
+  if (cd_sampled_) c.aero.drag = DragCurve::constant(c.aero.cd);
   aero = {1, 1, 1, 1, 1, 1};
   if (study_.aero_error) {
     for (double& f : aero) {
@@ -154,7 +199,13 @@ Config MonteCarloRunner::sample_config(std::size_t index, std::vector<double>& i
       c.motor = m.scaled_to_impulse(i, thrust ? ImpulseScaling::time : ImpulseScaling::thrust);
     }
   }
-  return c;
+}
+
+Config MonteCarloRunner::sample_config(std::size_t index, std::vector<double>& inputs,
+                                       std::array<double, 6>& aero) const {
+  Scratch scratch(design_, sampled_);
+  draw(index, scratch, inputs, aero);
+  return scratch.config;
 }
 
 RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c,
@@ -167,14 +218,18 @@ RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c,
                                : nullptr;
   v.launch = LaunchConditions::from_config(c);
   v.aero_factor = aero;
+  // The computed tables carry the design's constant C_D as C_A at every point, with no power-on
+  // reduction and no C_A_q (SemiEmpiricalAero::tables): the ratio on C_X is the sampled C_D.
+  if (cd_sampled_) v.aero_factor[0] *= c.aero.cd / design_.aero.cd;
   return v;
 }
 
-PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c) const {
+PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c,
+                                                const std::array<double, 6>& aero) const {
   PointMassVehicle v = nominal2_;
   v.motor = c.motor;
   v.empty_mass = c.rocket.empty_mass;
-  if (c.aero.drag_source != DragSource::build_up) v.drag = c.aero.drag;
+  v.drag = scaled(cd_sampled_ ? c.aero.drag : nominal2_.drag, aero[0]);
   v.stability.set_cg(c.rocket.cg_loaded, c.rocket.cg_empty);
   v.crosswind = std::abs(c.wind.speed * std::sin(c.wind.heading));
   v.launch = LaunchConditions::from_config(c);
@@ -182,12 +237,18 @@ PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c) const {
 }
 
 McSample MonteCarloRunner::run_sample(std::size_t index) const {
+  Scratch scratch(design_, sampled_);
+  return fly(index, scratch);
+}
+
+McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
   McSample s;
   s.index = index;
   s.outputs.fill(NAN);
   try {
     std::array<double, 6> aero;
-    const Config c = sample_config(index, s.inputs, aero);
+    draw(index, scratch, s.inputs, aero);
+    const Config& c = scratch.config;
     if (study_.model == FlightModel::rigid_body_6dof) {
       const Flight6DResult r = fly_6dof(vehicle_6dof(c, aero), options6_).result;
       const FlightResult& f = r.flight;
@@ -212,7 +273,7 @@ McSample MonteCarloRunner::run_sample(std::size_t index) const {
         return s;
       }
     } else {
-      const FlightResult f = fly_2dof(vehicle_2dof(c), options2_).result;
+      const FlightResult f = fly_2dof(vehicle_2dof(c, aero), options2_).result;
       s.outputs = {f.apogee,
                    f.apogee_time,
                    f.max_speed,
@@ -249,16 +310,32 @@ std::vector<McSample> MonteCarloRunner::run(
     const std::function<void(const McSample&)>& on_done) const {
   std::vector<McSample> results(indices.size());
   std::mutex done_mutex;
+  std::exception_ptr failure;
+  std::atomic<bool> stop{false};
   const long n = static_cast<long>(indices.size());
   const int nthreads = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 16) num_threads(nthreads)
-  for (long k = 0; k < n; ++k) {
-    results[static_cast<std::size_t>(k)] = run_sample(indices[static_cast<std::size_t>(k)]);
-    if (on_done) {
-      std::lock_guard<std::mutex> lock(done_mutex);
-      on_done(results[static_cast<std::size_t>(k)]);
+#pragma omp parallel num_threads(nthreads)
+  {
+    Scratch scratch(design_, sampled_);
+#pragma omp for schedule(dynamic, 16)
+    for (long k = 0; k < n; ++k) {
+      if (stop.load(std::memory_order_relaxed)) continue;
+      const std::size_t at = static_cast<std::size_t>(k);
+      results[at] = fly(indices[at], scratch);
+      if (on_done) {
+        std::lock_guard<std::mutex> lock(done_mutex);
+        if (stop.load(std::memory_order_relaxed)) continue;
+        try {
+          on_done(results[at]);
+        } catch (...) {
+          // No exception may leave an OpenMP region: it is carried out after the loop.
+          failure = std::current_exception();
+          stop = true;
+        }
+      }
     }
   }
+  if (failure) std::rethrow_exception(failure);
   return results;
 }
 

@@ -52,7 +52,11 @@ struct McSample {
 
 class MonteCarloRunner {
  public:
-  /// `design` is the configuration with the study's nominal changes applied.
+  /// `design` is the configuration with the study's nominal changes applied. Every sampled
+  /// path is found in the configuration schema (lib/io/config_schema.hpp); throws InputError
+  /// when one cannot be varied in this design (not a number of it, not sampleable, not in use,
+  /// such as aerodynamics.cd of a design whose drag is the build-up or a C_D file, or of a 6DOF
+  /// study flying an aerodynamics.tables file).
   MonteCarloRunner(const Config& design, const MonteCarloConfig& study);
 
   /// Names of the sampled inputs ("wind.speed", ..., "aero_error.C_X" ...).
@@ -61,19 +65,27 @@ class MonteCarloRunner {
   const std::vector<std::string>& input_units() const { return input_units_; }
   const std::vector<double>& input_factors() const { return input_factors_; }
 
-  /// The configuration of sample i (for --replay) and its aerodynamic error factors.
+  /// The configuration of sample i (for --replay) and its aerodynamic error factors (1 + e).
   Config sample_config(std::size_t index, std::vector<double>& inputs,
                        std::array<double, 6>& aero) const;
   /// Flies sample i. Thread-safe; never throws for a failed flight (the sample records why).
   McSample run_sample(std::size_t index) const;
-  /// The 6DOF vehicle of a sample configuration (for --replay).
+  /// The 6DOF vehicle of a sample configuration: its mass properties, wind and launch, the
+  /// aerodynamic error factors on C_X..C_n, and a sampled C_D as the axial force (the tables'
+  /// C_A is the design's constant C_D, so the factor C_D / C_D,design on C_X gives exactly the
+  /// sampled C_D).
   RigidBodyVehicle vehicle_6dof(const Config& sample, const std::array<double, 6>& aero) const;
+  /// The 2DOF vehicle of a sample configuration: its mass, drag, wind and launch. Of the
+  /// aerodynamic error only C_X's factor applies (a point mass has no other coefficient): the
+  /// drag curve is scaled by it.
+  PointMassVehicle vehicle_2dof(const Config& sample, const std::array<double, 6>& aero) const;
   Flight6DOptions options_6dof() const { return options6_; }
   Flight2DOptions options_2dof() const { return options2_; }
-  PointMassVehicle vehicle_2dof(const Config& sample) const;
 
   /// Flies the given sample indices on `threads` OpenMP threads (0: all), calling
   /// `on_done` (serialised) as each finishes. Results come back in the order of `indices`.
+  /// An exception thrown by `on_done` (an output that cannot be written) stops the run: the
+  /// samples not yet started are skipped and the exception is rethrown.
   std::vector<McSample> run(const std::vector<std::size_t>& indices, int threads,
                             const std::function<void(const McSample&)>& on_done) const;
 
@@ -81,12 +93,30 @@ class MonteCarloRunner {
   const Config& design() const { return design_; }
 
  private:
+  /// How one sampled parameter reaches a sample.
+  enum class Target { number, motor_thrust, motor_impulse, motor_burn_time, motor_propellant };
+  struct Sampled {
+    Target target = Target::number;
+    std::size_t field = 0;  ///< index into config_numbers() (same for every copy of design_)
+    double nominal = 0.0;   ///< the design's value, the mean of a distribution without one
+  };
+  /// A configuration to draw samples into and the addresses of its sampled numbers, resolved
+  /// once per thread: finding the paths in the schema costs about a tenth of a 6DOF flight.
+  struct Scratch;
+  /// Draws sample `index` into the scratch configuration: every sampled number is set, the
+  /// motor rebuilt when a motor value is sampled, the drag when C_D is.
+  void draw(std::size_t index, Scratch& scratch, std::vector<double>& inputs,
+            std::array<double, 6>& aero) const;
+  McSample fly(std::size_t index, Scratch& scratch) const;
+
   Config design_;
   MonteCarloConfig study_;
   RigidBodyVehicle nominal6_;
   PointMassVehicle nominal2_;
   Flight6DOptions options6_;
   Flight2DOptions options2_;
+  std::vector<Sampled> sampled_;  ///< in the order of study_.parameters
+  bool cd_sampled_ = false;
   std::vector<std::string> input_names_, input_units_;
   std::vector<double> input_factors_;
 };

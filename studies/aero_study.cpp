@@ -1,15 +1,14 @@
 #include "studies/aero_study.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
-#include "lib/aero/aero_model.hpp"
-#include "lib/io/datcom.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/csv.hpp"
 #include "sim/flight2d.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 namespace {
@@ -25,245 +24,372 @@ double table_x_cp(const AeroTables& t, double mach) {
   return t.reference().moment_reference - cma / cna * t.reference().length;
 }
 
+std::string interference_words(Interference i) {
+  return i == Interference::slender_body ? "slender-body K_W(B) + K_B(W)"
+                                         : "classical Barrowman 1 + r/(s+r)";
+}
+
 }  // namespace
+
+AeroModelSummary summarise_aero_model(const Config& c, const SemiEmpiricalAero& aero,
+                                      const AeroTables& t) {
+  AeroModelSummary s;
+  s.design = c.name;
+  s.interference = interference_words(c.aero.interference);
+  s.alpha_points = t.alpha().size();
+  s.beta_points = t.beta().size();
+  s.mach_points = t.mach().size();
+  s.moment_reference = c.aero.moment_reference;
+  s.components = aero.components(0.3);
+  const double d = c.rocket.diameter;
+  for (double m : c.aero.grid.mach) {
+    AeroMachRow r;
+    r.mach = m;
+    r.cn_alpha = aero.cn_alpha(m);
+    r.x_cp = aero.x_cp(0.0, m);
+    r.margin_loaded = (r.x_cp - c.rocket.cg_loaded) / d;
+    r.margin_empty = (r.x_cp - c.rocket.cg_empty) / d;
+    r.cd_power_off = aero.drag(m, false).total;
+    r.cd_power_on = aero.drag(m, true).total;
+    r.damping = aero.damping(m, c.aero.moment_reference);
+    s.rows.push_back(r);
+  }
+  s.drag = aero.drag(0.5, false);
+  return s;
+}
+
+std::string format_aero_model_text(const AeroModelSummary& s) {
+  std::ostringstream out;
+  out << "caliber aero: " << s.design << ", semi-empirical model (" << s.interference << ")\n"
+      << "  tables: " << s.alpha_points << " alpha x " << s.beta_points << " beta x "
+      << s.mach_points << " Mach, moment centre " << s.moment_reference
+      << " m aft of the nose tip\n"
+      << "  components at Mach 0.3:\n";
+  for (const auto& comp : s.components) {
+    std::string name = comp.name;
+    name.resize(std::max<std::size_t>(name.size(), 46), ' ');
+    out << "    " << name << " CN_alpha " << fmt("%7.3f", comp.cn_alpha) << "  x_cp "
+        << fmt("%.4f", comp.x_cp) << " m\n";
+  }
+  out << "  Mach  CN_alpha  x_cp [m]  SM loaded  SM empty  CD off   CD on   CN_q    CLM_q   "
+         "CN_ad  CLM_ad   CLL_p\n";
+  for (const AeroMachRow& r : s.rows) {
+    const DampingDerivatives& dd = r.damping;
+    out << fmt("  %-5.2f", r.mach) << fmt("%9.3f", r.cn_alpha) << fmt("%10.4f", r.x_cp)
+        << fmt("%11.3f", r.margin_loaded) << fmt("%10.3f", r.margin_empty)
+        << fmt("%8.4f", r.cd_power_off) << fmt("%8.4f", r.cd_power_on) << fmt("%8.2f", dd.cn_q)
+        << fmt("%9.2f", dd.clm_q) << fmt("%8.2f", dd.cn_alphadot) << fmt("%8.2f", dd.clm_alphadot)
+        << fmt("%8.2f", dd.cll_p) << "\n";
+  }
+  const DragBreakdown& b = s.drag;
+  out << "  drag at Mach 0.5 (power off): body friction " << fmt("%.4f", b.body_friction)
+      << ", fin friction " << fmt("%.4f", b.fin_friction) << ", nose pressure "
+      << fmt("%.4f", b.nose_pressure) << ", base " << fmt("%.4f", b.base) << ", fin leading edges "
+      << fmt("%.4f", b.fin_leading_edge) << ", fin trailing edges "
+      << fmt("%.4f", b.fin_trailing_edge) << " (Re " << fmt("%.3g", b.reynolds) << ")\n"
+      << "  zero for an uncanted rocket: CLL, CA_q, CY_p, CLN_p, CLL_r\n";
+  return out.str();
+}
+
+std::string aero_model_csv(const AeroModelSummary& s) {
+  CsvWriter csv;
+  csv.header({"mach", "cn_alpha_per_rad", "x_cp_m", "static_margin_loaded_cal",
+              "static_margin_empty_cal", "cd_power_off", "cd_power_on", "cn_q", "clm_q",
+              "cn_alphadot", "clm_alphadot", "cll_p", "cy_r", "cln_r"});
+  for (const AeroMachRow& r : s.rows) {
+    const DampingDerivatives& dd = r.damping;
+    csv.numbers({r.mach, r.cn_alpha, r.x_cp, r.margin_loaded, r.margin_empty, r.cd_power_off,
+                 r.cd_power_on, dd.cn_q, dd.clm_q, dd.cn_alphadot, dd.clm_alphadot, dd.cll_p,
+                 dd.cy_r, dd.cln_r})
+        .end_row();
+  }
+  return csv.take();
+}
+
+DatcomSummary summarise_datcom(const Config& c, const std::string& file, const DatcomImport& imp) {
+  const AeroTables& t = imp.tables;
+  DatcomSummary s;
+  s.file = file;
+  s.revision = imp.revision;
+  s.cases = imp.cases;
+  s.alpha = t.alpha();
+  s.beta = t.beta();
+  s.mach = t.mach();
+  s.reference = t.reference();
+  s.notes = imp.notes;
+  const double d = c.rocket.diameter;
+  for (double m : t.mach()) {
+    const double a = deg_to_rad(1.0);
+    DatcomMachRow r;
+    r.mach = m;
+    r.cn_alpha = (t.evaluate(a, 0, m)[kCN] - t.evaluate(-a, 0, m)[kCN]) / (2 * a);
+    r.x_cp = table_x_cp(t, m);
+    const CoefficientSet z = t.evaluate(0, 0, m);
+    r.margin_loaded = (r.x_cp - c.rocket.cg_loaded) / d;
+    r.margin_empty = (r.x_cp - c.rocket.cg_empty) / d;
+    r.ca0 = z[kCA];
+    r.clm_q = z[kCLMq];
+    r.cll_p = z[kCLLp];
+    s.rows.push_back(r);
+  }
+  return s;
+}
+
+std::string format_datcom_text(const DatcomSummary& s) {
+  std::ostringstream out;
+  out << "caliber aero: imported " << s.file << " (Missile DATCOM " << s.revision << ", " << s.cases
+      << " cases)\n"
+      << "  grid (DATCOM's own): " << s.alpha.size() << " alpha from "
+      << rad_to_deg(s.alpha.front()) << " to " << rad_to_deg(s.alpha.back()) << " deg, "
+      << s.beta.size() << " beta, " << s.mach.size() << " Mach from " << s.mach.front() << " to "
+      << s.mach.back() << "\n"
+      << "  reference: S " << s.reference.area << " m^2, c " << s.reference.length << " m, l "
+      << s.reference.lateral_length << " m, moment centre " << s.reference.moment_reference
+      << " m\n";
+  for (const auto& n : s.notes) out << "  note: " << n << "\n";
+  out << "  Mach    CN_alpha   x_cp [m]   SM loaded   SM empty   CA(0)   CLM_q   CLL_p\n";
+  for (const DatcomMachRow& r : s.rows) {
+    out << fmt("  %-6.2f", r.mach) << fmt("%9.3f", r.cn_alpha) << fmt("%11.4f", r.x_cp)
+        << fmt("%12.3f", r.margin_loaded) << fmt("%11.3f", r.margin_empty) << fmt("%8.3f", r.ca0)
+        << fmt("%8.1f", r.clm_q) << fmt("%8.2f", r.cll_p) << "\n";
+  }
+  return out.str();
+}
+
+std::string datcom_csv(const DatcomSummary& s) {
+  CsvWriter csv;
+  csv.header({"mach", "cn_alpha_per_rad", "x_cp_m", "static_margin_loaded_cal",
+              "static_margin_empty_cal", "ca0", "clm_q", "cll_p"});
+  for (const DatcomMachRow& r : s.rows) {
+    csv.numbers(
+           {r.mach, r.cn_alpha, r.x_cp, r.margin_loaded, r.margin_empty, r.ca0, r.clm_q, r.cll_p})
+        .end_row();
+  }
+  return csv.take();
+}
 
 std::string run_aero_study(const Config& c, const std::string& datcom_file,
                            const std::filesystem::path& dir) {
   make_output_dir(dir);
-  std::ostringstream out;
-  std::ostringstream csv;
-  const double d = c.rocket.diameter;
+  std::string text, csv;
   if (!datcom_file.empty()) {
     const DatcomImport imp = read_datcom_for006(datcom_file, c.site.altitude);
-    const AeroTables& t = imp.tables;
-    t.write((dir / "aero_tables.csv").string(),
-            "imported from Missile DATCOM " + imp.revision + " output " + datcom_file);
-    out << "caliber aero: imported " << datcom_file << " (Missile DATCOM " << imp.revision << ", "
-        << imp.cases << " cases)\n"
-        << "  grid (DATCOM's own): " << t.alpha().size() << " alpha from "
-        << rad_to_deg(t.alpha().front()) << " to " << rad_to_deg(t.alpha().back()) << " deg, "
-        << t.beta().size() << " beta, " << t.mach().size() << " Mach from " << t.mach().front()
-        << " to " << t.mach().back() << "\n"
-        << "  reference: S " << t.reference().area << " m^2, c " << t.reference().length << " m, l "
-        << t.reference().lateral_length << " m, moment centre " << t.reference().moment_reference
-        << " m\n";
-    for (const auto& n : imp.notes) out << "  note: " << n << "\n";
-    out << "  Mach    CN_alpha   x_cp [m]   SM loaded   SM empty   CA(0)   CLM_q   CLL_p\n";
-    csv << "mach,cn_alpha_per_rad,x_cp_m,static_margin_loaded_cal,static_margin_empty_cal,ca0,clm_"
-           "q,cll_p\n";
-    for (double m : t.mach()) {
-      const double a = deg_to_rad(1.0);
-      const double cna = (t.evaluate(a, 0, m)[kCN] - t.evaluate(-a, 0, m)[kCN]) / (2 * a);
-      const double xcp = table_x_cp(t, m);
-      const CoefficientSet z = t.evaluate(0, 0, m);
-      const double sml = (xcp - c.rocket.cg_loaded) / d, sme = (xcp - c.rocket.cg_empty) / d;
-      out << fmt("  %-6.2f", m) << fmt("%9.3f", cna) << fmt("%11.4f", xcp) << fmt("%12.3f", sml)
-          << fmt("%11.3f", sme) << fmt("%8.3f", z[kCA]) << fmt("%8.1f", z[kCLMq])
-          << fmt("%8.2f", z[kCLLp]) << "\n";
-      csv << format_number(m) << ',' << format_number(cna) << ',' << format_number(xcp) << ','
-          << format_number(sml) << ',' << format_number(sme) << ',' << format_number(z[kCA]) << ','
-          << format_number(z[kCLMq]) << ',' << format_number(z[kCLLp]) << '\n';
-    }
+    imp.tables.write((dir / "aero_tables.csv").string(),
+                     "imported from Missile DATCOM " + imp.revision + " output " + datcom_file);
+    const DatcomSummary s = summarise_datcom(c, datcom_file, imp);
+    text = format_datcom_text(s);
+    csv = datcom_csv(s);
   } else {
     const SemiEmpiricalAero aero = aero_model(c);
     const DragCurve* axial = c.aero.drag_source == DragSource::build_up ? nullptr : &c.aero.drag;
     const AeroTables t = aero.tables(c.aero.grid, c.aero.moment_reference, axial);
-    const std::string interference = c.aero.interference == Interference::slender_body
-                                         ? "slender-body K_W(B) + K_B(W)"
-                                         : "classical Barrowman 1 + r/(s+r)";
-    t.write((dir / "aero_tables.csv").string(),
-            "caliber semi-empirical model, " + interference + ", design " + c.name);
+    t.write((dir / "aero_tables.csv").string(), "caliber semi-empirical model, " +
+                                                    interference_words(c.aero.interference) +
+                                                    ", design " + c.name);
     write_text_file(dir / "for005.dat",
                     write_datcom_for005(c, c.aero.grid, c.aero.moment_reference));
-    out << "caliber aero: " << c.name << ", semi-empirical model (" << interference << ")\n"
-        << "  tables: " << t.alpha().size() << " alpha x " << t.beta().size() << " beta x "
-        << t.mach().size() << " Mach, moment centre " << c.aero.moment_reference
-        << " m aft of the nose tip\n"
-        << "  components at Mach 0.3:\n";
-    for (const auto& comp : aero.components(0.3)) {
-      std::string name = comp.name;
-      name.resize(std::max<std::size_t>(name.size(), 46), ' ');
-      out << "    " << name << " CN_alpha " << fmt("%7.3f", comp.cn_alpha) << "  x_cp "
-          << fmt("%.4f", comp.x_cp) << " m\n";
-    }
-    out << "  Mach  CN_alpha  x_cp [m]  SM loaded  SM empty  CD off   CD on   CN_q    CLM_q   "
-           "CN_ad  CLM_ad   CLL_p\n";
-    csv << "mach,cn_alpha_per_rad,x_cp_m,static_margin_loaded_cal,static_margin_empty_cal,cd_power_"
-           "off,"
-           "cd_power_on,cn_q,clm_q,cn_alphadot,clm_alphadot,cll_p,cy_r,cln_r\n";
-    for (double m : c.aero.grid.mach) {
-      const double xcp = aero.x_cp(0.0, m);
-      const double sml = (xcp - c.rocket.cg_loaded) / d, sme = (xcp - c.rocket.cg_empty) / d;
-      const double off = aero.drag(m, false).total, on = aero.drag(m, true).total;
-      const DampingDerivatives dd = aero.damping(m, c.aero.moment_reference);
-      out << fmt("  %-5.2f", m) << fmt("%9.3f", aero.cn_alpha(m)) << fmt("%10.4f", xcp)
-          << fmt("%11.3f", sml) << fmt("%10.3f", sme) << fmt("%8.4f", off) << fmt("%8.4f", on)
-          << fmt("%8.2f", dd.cn_q) << fmt("%9.2f", dd.clm_q) << fmt("%8.2f", dd.cn_alphadot)
-          << fmt("%8.2f", dd.clm_alphadot) << fmt("%8.2f", dd.cll_p) << "\n";
-      for (double v : {m, aero.cn_alpha(m), xcp, sml, sme, off, on, dd.cn_q, dd.clm_q,
-                       dd.cn_alphadot, dd.clm_alphadot, dd.cll_p, dd.cy_r, dd.cln_r}) {
-        csv << format_number(v) << (v == dd.cln_r ? '\n' : ',');
-      }
-    }
-    const DragBreakdown b = aero.drag(0.5, false);
-    out << "  drag at Mach 0.5 (power off): body friction " << fmt("%.4f", b.body_friction)
-        << ", fin friction " << fmt("%.4f", b.fin_friction) << ", nose pressure "
-        << fmt("%.4f", b.nose_pressure) << ", base " << fmt("%.4f", b.base)
-        << ", fin leading edges " << fmt("%.4f", b.fin_leading_edge) << ", fin trailing edges "
-        << fmt("%.4f", b.fin_trailing_edge) << " (Re " << fmt("%.3g", b.reynolds) << ")\n"
-        << "  zero for an uncanted rocket: CLL, CA_q, CY_p, CLN_p, CLL_r\n";
+    const AeroModelSummary s = summarise_aero_model(c, aero, t);
+    text = format_aero_model_text(s);
+    csv = aero_model_csv(s);
   }
-  write_text_file(dir / "aero_summary.csv", csv.str());
+  write_text_file(dir / "aero_summary.csv", csv);
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  out << "wrote " << (dir / "aero_tables.csv").string() << ", "
-      << (dir / "aero_summary.csv").string()
-      << (datcom_file.empty() ? ", " + (dir / "for005.dat").string() : std::string()) << "\n";
-  return out.str();
+  return text + "wrote " + (dir / "aero_tables.csv").string() + ", " +
+         (dir / "aero_summary.csv").string() +
+         (datcom_file.empty() ? ", " + (dir / "for005.dat").string() : std::string()) + "\n";
 }
 
-FinSizingResult run_fin_sizing(const ConfigSource& source, const std::vector<Override>& overrides,
-                               const std::filesystem::path& dir) {
-  make_output_dir(dir);
+FinSizingResult compute_fin_sizing(const ConfigSource& source,
+                                   const std::vector<Override>& overrides) {
   const Config c = source.load(overrides);
   const SemiEmpiricalAero aero = aero_model(c);
-  const double d = c.rocket.diameter, lower = c.requirements.static_margin_min,
-               upper = c.requirements.static_margin_max;
-  FinSizingResult result;
-  std::ostringstream out;
+  const double d = c.rocket.diameter;
+  FinSizingResult r;
+  r.design = c.name;
+  r.lower = c.requirements.static_margin_min;
+  r.upper = c.requirements.static_margin_max;
+  r.margin_loaded_03 = aero.static_margin(0, 0.3, c.rocket.cg_loaded);
+  r.margin_empty_03 = aero.static_margin(0, 0.3, c.rocket.cg_empty);
+  r.margin_empty_08 = aero.static_margin(0, 0.8, c.rocket.cg_empty);
+  r.configured_wind = c.wind.speed;
   // 1. Static margin over alpha x Mach, loaded and empty CG.
-  std::ostringstream grid;
-  grid << "alpha_deg,mach,static_margin_loaded_cal,static_margin_empty_cal,x_cp_m\n";
   for (int m10 = 1; m10 <= 8; ++m10) {
     const double mach = 0.1 * m10;
+    std::vector<FinSizingResult::AlphaMachPoint> block;
     for (int a = 0; a <= 20; ++a) {
       const double x = aero.x_cp(deg_to_rad(a), mach);
-      grid << a << ',' << format_number(mach) << ',' << format_number((x - c.rocket.cg_loaded) / d)
-           << ',' << format_number((x - c.rocket.cg_empty) / d) << ',' << format_number(x) << '\n';
+      block.push_back({static_cast<double>(a), mach, (x - c.rocket.cg_loaded) / d,
+                       (x - c.rocket.cg_empty) / d, x});
     }
-    grid << '\n';  // gnuplot's blank line between scans
+    r.alpha_mach.push_back(std::move(block));
   }
-  write_text_file(dir / "margin_alpha_mach.csv", grid.str());
   // 2. Margin at rail exit (loaded CG, 90-degree cross wind) over wind x rail-exit speed.
   const Atmosphere air(c.site.temperature_offset);
   const double a_site = air.at(c.site.altitude).speed_of_sound;
   auto rail_margin = [&](double wind, double v_exit) {
     return aero.static_margin(std::atan2(wind, v_exit), v_exit / a_site, c.rocket.cg_loaded);
   };
-  std::ostringstream wind_csv;
-  wind_csv << "wind_mps,rail_exit_speed_mps,alpha_deg,static_margin_loaded_cal\n";
   for (int v = 10; v <= 50; v += 2) {
+    std::vector<FinSizingResult::WindPoint> block;
     for (int w = 0; w <= 15; ++w) {
-      wind_csv << w << ',' << v << ',' << format_number(rad_to_deg(std::atan2(w, v))) << ','
-               << format_number(rail_margin(w, v)) << '\n';
+      block.push_back({static_cast<double>(w), static_cast<double>(v), rad_to_deg(std::atan2(w, v)),
+                       rail_margin(w, v)});
     }
-    wind_csv << '\n';
+    r.wind_rail_exit.push_back(std::move(block));
   }
-  write_text_file(dir / "margin_wind_rail_exit.csv", wind_csv.str());
   // The design's rail-exit speed from the 2DOF, and the largest wind that keeps the lower bound
   // (the margin falls as the wind grows: bisection on [0, 50] m/s).
   const FlightResult flight = fly_2dof(c).result;
-  result.rail_exit_speed = flight.rail_exit_speed;
+  r.rail_exit_speed = flight.rail_exit_speed;
+  r.configured_rail_margin = flight.static_margin_rail_exit;
   const double v_exit = flight.rail_exit_speed;
-  if (rail_margin(0.0, v_exit) < lower) {
-    result.max_wind = 0.0;
-  } else if (rail_margin(50.0, v_exit) >= lower) {
-    result.max_wind = 50.0;
+  if (rail_margin(0.0, v_exit) < r.lower) {
+    r.max_wind = 0.0;
+  } else if (rail_margin(50.0, v_exit) >= r.lower) {
+    r.max_wind = 50.0;
   } else {
     double lo = 0.0, hi = 50.0;
     for (int i = 0; i < 60; ++i) {
       const double mid = 0.5 * (lo + hi);
-      (rail_margin(mid, v_exit) >= lower ? lo : hi) = mid;
+      (rail_margin(mid, v_exit) >= r.lower ? lo : hi) = mid;
     }
-    result.max_wind = lo;
+    r.max_wind = lo;
   }
   // 3. Fin size sweep: the 2DOF's margin over the ascent (rail exit with the configured wind,
   // burnout, extremes) for each D.
-  const bool clipped = c.rocket.fins.shape == FinShape::clipped_delta;
-  const double d0 = clipped ? c.rocket.fins.size : c.rocket.fins.span;
-  const std::string key = clipped ? "rocket.fins.size" : "rocket.fins.span";
-  std::ostringstream sweep;
-  sweep << (clipped ? "fin_size_m" : "fin_span_m")
-        << ",static_margin_rail_exit_cal,static_margin_burnout_cal,static_margin_min_cal,static_"
-           "margin_max_cal,apogee_m\n";
-  std::vector<std::pair<double, FlightResult>> points;
+  r.clipped_delta = c.rocket.fins.shape == FinShape::clipped_delta;
+  r.nominal_size = r.clipped_delta ? c.rocket.fins.size : c.rocket.fins.span;
+  const std::string key = r.clipped_delta ? "rocket.fins.size" : "rocket.fins.span";
   for (int i = 0; i <= 40; ++i) {
-    const double size = d0 * (0.5 + 1.5 * i / 40.0);
+    const double size = r.nominal_size * (0.5 + 1.5 * i / 40.0);
     std::vector<Override> o = overrides;
     o.push_back({key, format_number(size)});
     try {
-      const FlightResult r = fly_2dof(source.load(o)).result;
-      points.push_back({size, r});
-      sweep << format_number(size) << ',' << format_number(r.static_margin_rail_exit) << ','
-            << format_number(r.static_margin_burnout) << ',' << format_number(r.static_margin_min)
-            << ',' << format_number(r.static_margin_max) << ',' << format_number(r.apogee) << '\n';
+      r.sizes.push_back({size, fly_2dof(source.load(o)).result});
     } catch (const InputError&) {
       // A fin too large for the body (root chord beyond the nose): the sweep stops there.
       break;
     } catch (const SimulationError&) {
     }
   }
-  write_text_file(dir / "margin_fin_size.csv", sweep.str());
-  result.size_min = result.size_max = NAN;
-  for (const auto& [size, r] : points) {
-    if (r.static_margin_min >= lower && r.static_margin_max <= upper) {
-      if (std::isnan(result.size_min)) result.size_min = size;
-      result.size_max = size;
+  r.size_min = r.size_max = NAN;
+  for (const auto& [size, f] : r.sizes) {
+    if (f.static_margin_min >= r.lower && f.static_margin_max <= r.upper) {
+      if (std::isnan(r.size_min)) r.size_min = size;
+      r.size_max = size;
     }
   }
-  out << "caliber fins: " << c.name << " (" << (clipped ? "clipped-delta D" : "trapezoidal span")
-      << " " << d0 << " m)\n"
-      << "  static margin at alpha 0: loaded "
-      << fmt("%.2f", aero.static_margin(0, 0.3, c.rocket.cg_loaded)) << " cal, empty "
-      << fmt("%.2f", aero.static_margin(0, 0.3, c.rocket.cg_empty)) << " cal (Mach 0.3); "
-      << "at Mach 0.8 empty " << fmt("%.2f", aero.static_margin(0, 0.8, c.rocket.cg_empty))
-      << " cal\n"
-      << "  rail-exit speed " << fmt("%.2f", v_exit)
-      << " m/s: the largest 90-degree wind keeping SM >= " << lower << " cal at rail exit is "
-      << fmt("%.2f", result.max_wind) << " m/s (configured wind " << c.wind.speed << " m/s gives "
-      << fmt("%.2f", flight.static_margin_rail_exit) << " cal)\n";
-  if (std::isnan(result.size_min)) {
-    out << "  no fin size in [" << fmt("%.4f", points.empty() ? d0 : points.front().first) << ", "
-        << fmt("%.4f", points.empty() ? d0 : points.back().first) << "] m keeps " << lower
-        << " <= SM <= " << upper << " over the ascent with the configured wind\n";
+  return r;
+}
+
+std::string format_fin_sizing_text(const FinSizingResult& r) {
+  std::ostringstream out;
+  out << "caliber fins: " << r.design << " ("
+      << (r.clipped_delta ? "clipped-delta D" : "trapezoidal span") << " " << r.nominal_size
+      << " m)\n"
+      << "  static margin at alpha 0: loaded " << fmt("%.2f", r.margin_loaded_03) << " cal, empty "
+      << fmt("%.2f", r.margin_empty_03) << " cal (Mach 0.3); "
+      << "at Mach 0.8 empty " << fmt("%.2f", r.margin_empty_08) << " cal\n"
+      << "  rail-exit speed " << fmt("%.2f", r.rail_exit_speed)
+      << " m/s: the largest 90-degree wind keeping SM >= " << r.lower << " cal at rail exit is "
+      << fmt("%.2f", r.max_wind) << " m/s (configured wind " << r.configured_wind << " m/s gives "
+      << fmt("%.2f", r.configured_rail_margin) << " cal)\n";
+  if (std::isnan(r.size_min)) {
+    out << "  no fin size in ["
+        << fmt("%.4f", r.sizes.empty() ? r.nominal_size : r.sizes.front().first) << ", "
+        << fmt("%.4f", r.sizes.empty() ? r.nominal_size : r.sizes.back().first) << "] m keeps "
+        << r.lower << " <= SM <= " << r.upper << " over the ascent with the configured wind\n";
   } else {
-    out << "  fin sizes keeping " << lower << " <= SM <= " << upper
-        << " over the ascent: " << fmt("%.4f", result.size_min) << " to "
-        << fmt("%.4f", result.size_max) << " m (sweep step " << fmt("%.4f", 1.5 * d0 / 40)
-        << " m)\n";
+    out << "  fin sizes keeping " << r.lower << " <= SM <= " << r.upper
+        << " over the ascent: " << fmt("%.4f", r.size_min) << " to " << fmt("%.4f", r.size_max)
+        << " m (sweep step " << fmt("%.4f", 1.5 * r.nominal_size / 40) << " m)\n";
   }
+  return out.str();
+}
+
+std::string fin_alpha_mach_csv(const FinSizingResult& r) {
+  CsvWriter csv;
+  csv.header(
+      {"alpha_deg", "mach", "static_margin_loaded_cal", "static_margin_empty_cal", "x_cp_m"});
+  for (const auto& block : r.alpha_mach) {
+    for (const auto& p : block) {
+      csv.numbers({p.alpha_deg, p.mach, p.margin_loaded, p.margin_empty, p.x_cp}).end_row();
+    }
+    csv.blank_line();  // gnuplot's blank line between scans
+  }
+  return csv.take();
+}
+
+std::string fin_wind_csv(const FinSizingResult& r) {
+  CsvWriter csv;
+  csv.header({"wind_mps", "rail_exit_speed_mps", "alpha_deg", "static_margin_loaded_cal"});
+  for (const auto& block : r.wind_rail_exit) {
+    for (const auto& p : block) {
+      csv.numbers({p.wind, p.rail_exit_speed, p.alpha_deg, p.margin}).end_row();
+    }
+    csv.blank_line();
+  }
+  return csv.take();
+}
+
+std::string fin_size_csv(const FinSizingResult& r) {
+  CsvWriter csv;
+  csv.header({r.clipped_delta ? "fin_size_m" : "fin_span_m", "static_margin_rail_exit_cal",
+              "static_margin_burnout_cal", "static_margin_min_cal", "static_margin_max_cal",
+              "apogee_m"});
+  for (const auto& [size, f] : r.sizes) {
+    csv.numbers({size, f.static_margin_rail_exit, f.static_margin_burnout, f.static_margin_min,
+                 f.static_margin_max, f.apogee})
+        .end_row();
+  }
+  return csv.take();
+}
+
+std::string fin_gnuplot_script(const FinSizingResult& r) {
+  std::ostringstream gp;
+  gp << "# Fin-sizing plots written by caliber; rerun with: gnuplot fins.gp\n"
+        "set datafile separator ','\nset terminal pngcairo size 1000,750 font ',10'\n"
+        "set output 'margin_alpha_mach.png'\nset title 'static margin [cal], loaded (lines) and "
+        "empty (points) CG'\n"
+        "set xlabel 'angle of attack [deg]'\nset ylabel 'static margin [cal]'\nset grid\nset key "
+        "outside\n"
+        "plot for [i=0:7] 'margin_alpha_mach.csv' skip 1 every :::i::i using 1:3 with lines "
+        "title sprintf('M %.1f', 0.1*(i+1)), "
+        "for [i=0:7] 'margin_alpha_mach.csv' skip 1 every :::i::i using 1:4 with points pt 7 ps "
+        "0.5 notitle\n"
+        "set output 'margin_wind_rail_exit.png'\nset title 'static margin at rail exit [cal], "
+        "loaded CG, 90-degree wind'\n"
+        "set xlabel 'cross wind [m/s]'\nset ylabel 'rail-exit speed [m/s]'\nset view map\n"
+        "set pm3d map interpolate 4,4\nset key off\nset cblabel 'static margin [cal]'\n"
+        "splot 'margin_wind_rail_exit.csv' skip 1 using 1:2:4 with pm3d\n"
+        "unset view\nunset pm3d\nset key inside\n"
+        "set output 'margin_fin_size.png'\nset title 'static margin over the ascent vs fin "
+        "size'\n"
+        "set xlabel 'fin size [m]'\nset ylabel 'static margin [cal]'\n"
+        "plot 'margin_fin_size.csv' skip 1 using 1:4 with lines title 'minimum', '' skip 1 using "
+        "1:5 with lines title 'maximum', "
+     << format_number(r.lower) << " with lines dt 2 title 'band', " << format_number(r.upper)
+     << " with lines dt 2 notitle\n";
+  return gp.str();
+}
+
+FinSizingResult run_fin_sizing(const ConfigSource& source, const std::vector<Override>& overrides,
+                               const std::filesystem::path& dir) {
+  make_output_dir(dir);
+  FinSizingResult r = compute_fin_sizing(source, overrides);
+  write_text_file(dir / "margin_alpha_mach.csv", fin_alpha_mach_csv(r));
+  write_text_file(dir / "margin_wind_rail_exit.csv", fin_wind_csv(r));
+  write_text_file(dir / "margin_fin_size.csv", fin_size_csv(r));
+  bool plotted = false;
   if (gnuplot_available()) {
-    std::ostringstream gp;
-    gp << "# Fin-sizing plots written by caliber; rerun with: gnuplot fins.gp\n"
-          "set datafile separator ','\nset terminal pngcairo size 1000,750 font ',10'\n"
-          "set output 'margin_alpha_mach.png'\nset title 'static margin [cal], loaded (lines) and "
-          "empty (points) CG'\n"
-          "set xlabel 'angle of attack [deg]'\nset ylabel 'static margin [cal]'\nset grid\nset key "
-          "outside\n"
-          "plot for [i=0:7] 'margin_alpha_mach.csv' skip 1 every :::i::i using 1:3 with lines "
-          "title sprintf('M %.1f', 0.1*(i+1)), "
-          "for [i=0:7] 'margin_alpha_mach.csv' skip 1 every :::i::i using 1:4 with points pt 7 ps "
-          "0.5 notitle\n"
-          "set output 'margin_wind_rail_exit.png'\nset title 'static margin at rail exit [cal], "
-          "loaded CG, 90-degree wind'\n"
-          "set xlabel 'cross wind [m/s]'\nset ylabel 'rail-exit speed [m/s]'\nset view map\n"
-          "set pm3d map interpolate 4,4\nset key off\nset cblabel 'static margin [cal]'\n"
-          "splot 'margin_wind_rail_exit.csv' skip 1 using 1:2:4 with pm3d\n"
-          "unset view\nunset pm3d\nset key inside\n"
-          "set output 'margin_fin_size.png'\nset title 'static margin over the ascent vs fin "
-          "size'\n"
-          "set xlabel 'fin size [m]'\nset ylabel 'static margin [cal]'\n"
-          "plot 'margin_fin_size.csv' skip 1 using 1:4 with lines title 'minimum', '' skip 1 using "
-          "1:5 with lines title 'maximum', "
-       << lower << " with lines dt 2 title 'band', " << upper << " with lines dt 2 notitle\n";
-    write_text_file(dir / "fins.gp", gp.str());
-    run_gnuplot(dir / "fins.gp");
+    write_text_file(dir / "fins.gp", fin_gnuplot_script(r));
+    plotted = run_gnuplot(dir / "fins.gp");
   }
-  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  out << "wrote " << dir.string()
-      << "/{margin_alpha_mach,margin_wind_rail_exit,margin_fin_size}.csv"
-      << (gnuplot_available() ? " and .png" : "") << "\n";
-  result.text = out.str();
-  return result;
+  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(source.load(overrides)));
+  r.text = format_fin_sizing_text(r) + "wrote " + dir.string() +
+           "/{margin_alpha_mach,margin_wind_rail_exit,margin_fin_size}.csv" +
+           (plotted ? " and .png" : "") + "\n";
+  return r;
 }
 
 }  // namespace caliber

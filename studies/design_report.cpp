@@ -8,13 +8,16 @@
 
 #include "lib/aero/aero_model.hpp"
 #include "lib/aero/geometry.hpp"
+#include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/config_schema.hpp"
 #include "sim/flight2d.hpp"
 #include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
 #include "studies/design_study.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 namespace {
@@ -45,14 +48,20 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
-UncertainParameter parameter(const std::string& path, Distribution d) {
-  const auto sp = sampled_path(path);
-  UncertainParameter p;
-  p.path = path;
-  p.distribution = d;
-  p.quantity = sp->quantity;
-  p.unit = sp->unit;
-  return p;
+// A parameter of the default study, its quantity and unit from the configuration schema.
+UncertainParameter parameter(const Config& design, const std::string& path, Distribution d) {
+  Config scratch = design;
+  for (const SchemaField& f : config_numbers(scratch)) {
+    if (f.path != path) continue;
+    UncertainParameter p;
+    p.path = path;
+    p.distribution = d;
+    p.quantity = f.info.quantity;
+    p.unit = std::string(f.info.unit);
+    return p;
+  }
+  throw InputError("the default robustness study varies '" + path +
+                   "', which is not a number of the design file");
 }
 
 // A report built twice in step: Markdown with files beside it, HTML with everything inline.
@@ -148,28 +157,31 @@ MonteCarloConfig default_robustness_study(const Config& c) {
     d.mean_is_nominal = true;
     return d;
   };
-  mc.parameters.push_back(parameter("wind.speed", {DistributionKind::normal, 0.0, 2.3, 0.0, 0.0}));
   mc.parameters.push_back(
-      parameter("wind.heading", {DistributionKind::uniform, 0.0, 2 * kPi, 0.0, 0.0}));
-  mc.parameters.push_back(parameter("rocket.mass.empty", normal(0.11)));
-  mc.parameters.push_back(parameter("rail.elevation", normal(deg_to_rad(0.66))));
-  mc.parameters.push_back(parameter("rail.friction", normal(0.1)));
+      parameter(c, "wind.speed", {DistributionKind::normal, 0.0, 2.3, 0.0, 0.0}));
+  mc.parameters.push_back(
+      parameter(c, "wind.heading", {DistributionKind::uniform, 0.0, 2 * kPi, 0.0, 0.0}));
+  mc.parameters.push_back(parameter(c, "rocket.mass.empty", normal(0.11)));
+  mc.parameters.push_back(parameter(c, "rail.elevation", normal(deg_to_rad(0.66))));
+  mc.parameters.push_back(parameter(c, "rail.friction", normal(0.1)));
   const RocketConfig& r = c.rocket;
   const char* axes[3] = {"roll", "pitch", "yaw"};
   for (int k = 0; k < 3; ++k) {
-    mc.parameters.push_back(parameter(std::string("rocket.mass.inertia.loaded.") + axes[k],
+    mc.parameters.push_back(parameter(c, std::string("rocket.mass.inertia.loaded.") + axes[k],
                                       normal(0.1 * r.inertia_loaded[k])));
   }
   for (int k = 0; k < 3; ++k) {
-    mc.parameters.push_back(parameter(std::string("rocket.mass.inertia.empty.") + axes[k],
+    mc.parameters.push_back(parameter(c, std::string("rocket.mass.inertia.empty.") + axes[k],
                                       normal(0.1 * r.inertia_empty[k])));
   }
-  mc.parameters.push_back(parameter("rocket.mass.cg.loaded", normal(0.021)));
-  mc.parameters.push_back(parameter("rocket.mass.cg.empty", normal(0.021)));
-  mc.parameters.push_back(parameter("motor.total_impulse", normal(0.05 * c.motor.total_impulse())));
+  mc.parameters.push_back(parameter(c, "rocket.mass.cg.loaded", normal(0.021)));
+  mc.parameters.push_back(parameter(c, "rocket.mass.cg.empty", normal(0.021)));
+  mc.parameters.push_back(
+      parameter(c, "motor.total_impulse", normal(0.05 * c.motor.total_impulse())));
   const double t = c.motor.average_thrust();
-  mc.parameters.push_back(parameter("motor.thrust", {DistributionKind::uniform, t * 1400.0 / 1706.0,
-                                                     t * 2000.0 / 1706.0, 0.0, 0.0}));
+  mc.parameters.push_back(
+      parameter(c, "motor.thrust",
+                {DistributionKind::uniform, t * 1400.0 / 1706.0, t * 2000.0 / 1706.0, 0.0, 0.0}));
   mc.aero_error = Distribution{DistributionKind::uniform, -0.3, 0.3, 0.0, 0.0};
   return mc;
 }
@@ -232,6 +244,112 @@ std::string rocket_profile_svg(const Config& c) {
   return s.str();
 }
 
+namespace {
+
+// The 6DOF flight of the design and the 2DOF beside it.
+struct DesignFlights {
+  Flight6DOutput six;
+  Flight2DOutput two;
+  std::string error;  ///< why the 6DOF (or 2DOF) flight failed; empty when both flew
+};
+
+DesignFlights fly_design(const Config& design) {
+  DesignFlights fl;
+  try {
+    Flight6DOptions o = Flight6DOptions::from_config(design.simulation);
+    o.integrator.method = Integrator::dopri;
+    o.integrator.tolerance = 1e-7;
+    o.integrator.output_interval = 0.05;
+    o.record_trajectory = true;
+    fl.six = fly_6dof(RigidBodyVehicle::from_config(design), o);
+    fl.two = fly_2dof(design, true);
+  } catch (const SimulationError& e) {
+    fl.error = e.what();
+  }
+  return fl;
+}
+
+const char* const kFlightScript =
+    "# 6DOF flight plots written by caliber; rerun with: gnuplot flight.gp\n"
+    "set datafile separator ','\nset terminal pngcairo size 1100,800 font ',10' "
+    "noenhanced\nset grid\n"
+    "set output 'flight.png'\nset multiplot layout 2,2 title '6DOF flight of the "
+    "design'\n"
+    "set xlabel 'downrange [m]'\nset ylabel 'altitude [m]'\n"
+    "plot 'trajectory_6dof.csv' skip 1 using 2:4 with lines title '6DOF', "
+    "'trajectory_2dof.csv' skip 1 using 2:3 with lines dt 2 title '2DOF'\n"
+    "set xlabel 'time [s]'\nset ylabel 'static margin after rail exit [cal]'\n"
+    "plot 'trajectory_6dof.csv' skip 1 using 1:($20 == 1 ? NaN : $19) with lines "
+    "notitle\n"
+    "set ylabel 'alpha, beta after rail exit [deg]'\nplot 'trajectory_6dof.csv' skip 1 "
+    "using 1:($20 == 1 ? NaN : $15) with lines "
+    "title 'alpha', '' skip 1 using 1:($20 == 1 ? NaN : $16) with lines title 'beta'\n"
+    "set ylabel 'Mach'\nplot 'trajectory_6dof.csv' skip 1 using 1:17 with lines "
+    "notitle\nunset multiplot\n";
+
+// Writes the trajectories and, with gnuplot, the flight plot.
+void write_design_flights(const DesignFlights& fl, const fs::path& dir) {
+  if (!fl.error.empty()) return;
+  write_trajectory6d_csv(dir / "trajectory_6dof.csv", fl.six.trajectory);
+  write_trajectory_csv(dir / "trajectory_2dof.csv", fl.two.trajectory);
+  if (gnuplot_available()) {
+    write_text_file(dir / "flight.gp", kFlightScript);
+    run_gnuplot(dir / "flight.gp");
+  }
+}
+
+std::string stage_timing_text(const std::vector<std::pair<std::string, double>>& stages) {
+  std::ostringstream timing;
+  double total = 0.0;
+  for (const auto& [name, t] : stages) total += t;
+  for (const auto& [name, t] : stages) {
+    std::string n = name;
+    n.resize(40, ' ');
+    timing << n << fixed("%8.2f s", t) << fixed("  %5.1f %%", 100 * t / total) << "\n";
+  }
+  timing << "total                                   " << fixed("%8.2f s", total) << "\n";
+  return timing.str();
+}
+
+}  // namespace
+
+std::string format_flight_comparison(const FlightResult& a, const Flight6DResult& six) {
+  const FlightResult& b = six.flight;
+  std::ostringstream cmp;
+  cmp << "quantity                    2DOF        6DOF\n";
+  const struct {
+    const char* name;
+    double x, y;
+  } rows[] = {{"apogee [m]", a.apogee, b.apogee},
+              {"time to apogee [s]", a.apogee_time, b.apogee_time},
+              {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
+              {"max speed [m/s]", a.max_speed, b.max_speed},
+              {"max Mach", a.max_mach, b.max_mach},
+              {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
+              {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
+              {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
+              {"SM at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
+              {"SM at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
+  for (const auto& r : rows) {
+    std::string n = r.name;
+    n.resize(26, ' ');
+    cmp << n << fixed("%10.3f", r.x) << "  " << fixed("%10.3f", r.y) << "\n";
+  }
+  cmp << "cross-range at apogee [m]       -      " << fixed("%10.3f", six.apogee_crossrange) << "\n"
+      << "max angle of attack [deg]       -      " << fixed("%10.3f", rad_to_deg(six.max_alpha))
+      << "\n";
+  return cmp.str();
+}
+
+MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
+  MonteCarloConfig study = default_robustness_study(design);
+  if (loaded.monte_carlo) {
+    study.samples = loaded.monte_carlo->samples;
+    study.seed = loaded.monte_carlo->seed;
+  }
+  return study;
+}
+
 DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
                                const fs::path& dir, int threads) {
   using clock = std::chrono::steady_clock;
@@ -252,48 +370,9 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const Config design = load_config_file((dir / "optimize" / "design.yaml").string());
   write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  // The 6DOF trajectory of the chosen design and the 2DOF beside it.
-  struct Flights {
-    Flight6DOutput six;
-    Flight2DOutput two;
-    std::string error;
-  };
-  const Flights flights = timed("6DOF flight of the design", [&] {
-    Flights fl;
-    try {
-      Flight6DOptions o = Flight6DOptions::from_config(design.simulation);
-      o.integrator.method = Integrator::dopri;
-      o.integrator.tolerance = 1e-7;
-      o.integrator.output_interval = 0.05;
-      o.record_trajectory = true;
-      fl.six = fly_6dof(RigidBodyVehicle::from_config(design), o);
-      fl.two = fly_2dof(design, true);
-      write_trajectory6d_csv(dir / "flight" / "trajectory_6dof.csv", fl.six.trajectory);
-      write_trajectory_csv(dir / "flight" / "trajectory_2dof.csv", fl.two.trajectory);
-      if (gnuplot_available()) {
-        std::ostringstream gp;
-        gp << "# 6DOF flight plots written by caliber; rerun with: gnuplot flight.gp\n"
-              "set datafile separator ','\nset terminal pngcairo size 1100,800 font ',10' "
-              "noenhanced\nset grid\n"
-              "set output 'flight.png'\nset multiplot layout 2,2 title '6DOF flight of the "
-              "design'\n"
-              "set xlabel 'downrange [m]'\nset ylabel 'altitude [m]'\n"
-              "plot 'trajectory_6dof.csv' skip 1 using 2:4 with lines title '6DOF', "
-              "'trajectory_2dof.csv' skip 1 using 2:3 with lines dt 2 title '2DOF'\n"
-              "set xlabel 'time [s]'\nset ylabel 'static margin after rail exit [cal]'\n"
-              "plot 'trajectory_6dof.csv' skip 1 using 1:($20 == 1 ? NaN : $19) with lines "
-              "notitle\n"
-              "set ylabel 'alpha, beta after rail exit [deg]'\nplot 'trajectory_6dof.csv' skip 1 "
-              "using 1:($20 == 1 ? NaN : $15) with lines "
-              "title 'alpha', '' skip 1 using 1:($20 == 1 ? NaN : $16) with lines title 'beta'\n"
-              "set ylabel 'Mach'\nplot 'trajectory_6dof.csv' skip 1 using 1:17 with lines "
-              "notitle\nunset multiplot\n";
-        write_text_file(dir / "flight" / "flight.gp", gp.str());
-        run_gnuplot(dir / "flight" / "flight.gp");
-      }
-    } catch (const SimulationError& e) {
-      fl.error = e.what();
-    }
+  const DesignFlights flights = timed("6DOF flight of the design", [&] {
+    DesignFlights fl = fly_design(design);
+    write_design_flights(fl, dir / "flight");
     return fl;
   });
   const std::string fins = timed("fin-sizing study", [&] {
@@ -301,7 +380,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
                           {}, dir / "fins")
         .text;
   });
-  const MonteCarloConfig study = default_robustness_study(design);
+  const MonteCarloConfig study = design_job_study(c, design);
   McRunSettings settings;
   settings.threads = threads;
   const std::string mc = timed("Monte Carlo robustness check", [&] {
@@ -327,33 +406,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   if (!flights.error.empty()) {
     report.paragraph("The 6DOF flight of the design failed: " + flights.error);
   } else {
-    const FlightResult& a = flights.two.result;
-    const FlightResult& b = flights.six.result.flight;
-    std::ostringstream cmp;
-    cmp << "quantity                    2DOF        6DOF\n";
-    const struct {
-      const char* name;
-      double x, y;
-    } rows[] = {{"apogee [m]", a.apogee, b.apogee},
-                {"time to apogee [s]", a.apogee_time, b.apogee_time},
-                {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
-                {"max speed [m/s]", a.max_speed, b.max_speed},
-                {"max Mach", a.max_mach, b.max_mach},
-                {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
-                {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
-                {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
-                {"SM at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
-                {"SM at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
-    for (const auto& r : rows) {
-      std::string n = r.name;
-      n.resize(26, ' ');
-      cmp << n << fixed("%10.3f", r.x) << "  " << fixed("%10.3f", r.y) << "\n";
-    }
-    cmp << "cross-range at apogee [m]       -      "
-        << fixed("%10.3f", flights.six.result.apogee_crossrange) << "\n"
-        << "max angle of attack [deg]       -      "
-        << fixed("%10.3f", rad_to_deg(flights.six.result.max_alpha)) << "\n";
-    report.preformatted(cmp.str());
+    report.preformatted(format_flight_comparison(flights.two.result, flights.six.result));
     report.image("flight/flight.png",
                  "6DOF trajectory, static margin, angles of attack and Mach over the flight");
   }
@@ -371,31 +424,19 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     report.image(fs::path("mc") / (std::string("hist_") + o.column + ".png"),
                  std::string(o.label) + " histogram");
   }
-  std::ostringstream timing;
-  double total = 0.0;
-  for (const auto& [name, t] : stages) total += t;
-  for (const auto& [name, t] : stages) {
-    std::string n = name;
-    n.resize(40, ' ');
-    timing << n << fixed("%8.2f s", t) << fixed("  %5.1f %%", 100 * t / total) << "\n";
-  }
-  timing << "total                                   " << fixed("%8.2f s", total) << "\n";
+  const std::string timing = stage_timing_text(stages);
   report.heading("Run");
   report.paragraph(
       "Every table above is also in the CSV files beside this report, with the gnuplot scripts "
       "that drew the "
       "plots; the resolved configuration is config.resolved.yaml and the design design.yaml.");
-  report.preformatted(timing.str());
+  report.preformatted(timing);
   report.write("caliber design report: " + c.name);
   DesignJobResult result;
   result.meets_requirements = optimized.feasible;
-  std::ostringstream out;
-  out << "caliber design: " << c.name << "\n"
-      << verdict << "\n\n"
-      << optimized.text << "\n"
-      << timing.str() << "wrote " << (dir / "report.html").string() << " and "
-      << (dir / "report.md").string() << "\n";
-  result.text = out.str();
+  result.text = "caliber design: " + c.name + "\n" + verdict + "\n\n" + optimized.text + "\n" +
+                timing + "wrote " + (dir / "report.html").string() + " and " +
+                (dir / "report.md").string() + "\n";
   return result;
 }
 

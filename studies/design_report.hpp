@@ -5,7 +5,7 @@
 #include <string>
 
 #include "lib/io/config.hpp"
-#include "lib/io/uncertainty.hpp"
+#include "sim/flight6d.hpp"
 
 namespace caliber {
 
@@ -20,8 +20,17 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
                                const std::filesystem::path& dir, int threads);
 
 /// The default robustness study around a design: the framework's "everything" group
-/// (docs/models.md) with its spreads about the design's own nominal values.
+/// (docs/models.md) with its spreads about the design's own nominal values; 20000 samples
+/// and seed 4 unless the design has a monte_carlo section.
 MonteCarloConfig default_robustness_study(const Config& design);
+
+/// The study the main job runs: the default robustness study about the optimized `design`,
+/// with the samples and seed of the configuration the user gave (`loaded`: monte_carlo.samples
+/// and monte_carlo.seed from the design file or --set).
+MonteCarloConfig design_job_study(const Config& loaded, const Config& design);
+
+/// The 2DOF and 6DOF summaries of one design side by side (the report's comparison table).
+std::string format_flight_comparison(const FlightResult& two_dof, const Flight6DResult& six_dof);
 
 /// SVG side view of the rocket (nose profile, body, fins) with the CG (loaded and empty) and
 /// the CP (alpha 0, Mach 0.3) marked.

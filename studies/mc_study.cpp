@@ -7,21 +7,43 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <map>
 #include <numeric>
-#include <set>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/csv.hpp"
+#include "studies/json_output.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 namespace {
 
 const auto fixed = format_fixed;
+
+// The outputs ranked by what drives them, in print order.
+constexpr int kRanked[] = {kApogee,        kMaxSpeed,    kMaxAcceleration,
+                           kRailExitSpeed, kApogeeSpeed, kMarginRailExit};
+
+const char* const kStatisticNames[] = {"mean", "sd",        "min",      "p1",
+                                       "p5",   "p50",       "p95",      "p99",
+                                       "max",  "minus_3sd", "plus_3sd", "standard_error"};
+
+std::array<double, 12> statistic_values(const OutputStatistics& s) {
+  return {s.mean,
+          s.sd,
+          s.min,
+          s.p1,
+          s.p5,
+          s.p50,
+          s.p95,
+          s.p99,
+          s.max,
+          s.mean - 3 * s.sd,
+          s.mean + 3 * s.sd,
+          s.standard_error};
+}
 
 double percentile(const std::vector<double>& sorted, double p) {
   // Linear interpolation between closest ranks (Hyndman & Fan 1996, definition 7).
@@ -45,84 +67,6 @@ std::vector<double> ranks(const std::vector<double>& x) {
     i = j + 1;
   }
   return r;
-}
-
-std::string csv_quote(std::string s) {
-  for (char& c : s) {
-    if (c == '"' || c == '\n') c = '\'';
-  }
-  return "\"" + s + "\"";
-}
-
-std::string header(const MonteCarloRunner& runner) {
-  std::string h = "index,status,reason";
-  for (std::size_t i = 0; i < runner.input_names().size(); ++i) {
-    std::string name = runner.input_names()[i];
-    std::string unit = runner.input_units()[i];
-    for (char& c : unit) {
-      if (c == ' ' || c == '/' || c == '^') c = '_';
-    }
-    h += "," + name + (unit.empty() ? "" : "_" + unit);
-  }
-  for (const McOutputInfo& o : mc_outputs()) h += std::string(",") + o.column;
-  return h;
-}
-
-std::string row(const MonteCarloRunner& runner, const McSample& s) {
-  std::ostringstream out;
-  out << s.index << ',' << (s.ok ? "ok" : "failed") << ',' << csv_quote(s.reason);
-  for (std::size_t i = 0; i < runner.input_names().size(); ++i) {
-    out << ','
-        << (i < s.inputs.size() ? format_number(s.inputs[i] * runner.input_factors()[i]) : "nan");
-  }
-  for (int k = 0; k < kMcOutputCount; ++k)
-    out << ',' << format_number(s.outputs[k] * mc_outputs()[k].factor);
-  return out.str();
-}
-
-// Reads the complete rows of an earlier (interrupted) run back: values were written in the
-// shortest form that reads back exactly, so a resumed run ends with the same numbers.
-std::map<std::size_t, McSample> read_samples(const std::filesystem::path& file,
-                                             const MonteCarloRunner& runner) {
-  std::map<std::size_t, McSample> done;
-  std::ifstream in(file);
-  if (!in) return done;
-  std::string line;
-  if (!std::getline(in, line)) return done;
-  if (line != header(runner)) {
-    throw InputError(
-        file.string() +
-        ": its columns differ from this study's; --resume continues the same study only");
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) break;  // an unterminated last line was cut by the interruption
-    const std::string r = text.substr(pos, end - pos);
-    pos = end + 1;
-    McSample s;
-    std::size_t q1 = r.find('"'), q2 = r.find('"', q1 + 1);
-    if (q1 == std::string::npos || q2 == std::string::npos) continue;
-    std::stringstream head(r.substr(0, q1));
-    std::string idx, status;
-    std::getline(head, idx, ',');
-    std::getline(head, status, ',');
-    s.index = std::stoul(idx);
-    s.ok = status == "ok";
-    s.reason = r.substr(q1 + 1, q2 - q1 - 1);
-    std::stringstream rest(r.substr(q2 + 2));
-    std::string cell;
-    std::vector<double> values;
-    while (std::getline(rest, cell, ',')) values.push_back(cell == "nan" ? NAN : std::stod(cell));
-    const std::size_t ni = runner.input_names().size();
-    if (values.size() != ni + kMcOutputCount) continue;
-    for (std::size_t i = 0; i < ni; ++i) s.inputs.push_back(values[i] / runner.input_factors()[i]);
-    for (int k = 0; k < kMcOutputCount; ++k)
-      s.outputs[k] = values[ni + static_cast<std::size_t>(k)] / mc_outputs()[k].factor;
-    done[s.index] = s;
-  }
-  return done;
 }
 
 struct LoadedStudy {
@@ -153,6 +97,94 @@ LoadedStudy load_study(const ConfigSource& source, const std::vector<Override>& 
   all.insert(all.end(), overrides.begin(), overrides.end());
   ls.design = source.load(all);
   return ls;
+}
+
+// The samples of a run: the earlier ones read back and the ones flown now, in index order.
+struct FlownSamples {
+  std::vector<McSample> samples;
+  std::size_t flown = 0, resumed = 0;
+  double seconds = 0.0;
+};
+
+FlownSamples fly_samples(
+    const MonteCarloRunner& runner, const McRunSettings& settings, const std::filesystem::path& dir,
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
+  const MonteCarloConfig& study = runner.study();
+  const bool writer = settings.rank == 0;
+  if (writer) make_output_dir(dir);
+  const std::filesystem::path samples_file = dir / "samples.csv";
+  std::map<std::size_t, McSample> earlier;
+  if (settings.resume) {
+    if (settings.ranks > 1) throw InputError("--resume runs in one process (not under mpirun)");
+    earlier = read_mc_samples(samples_file, runner);
+    if (!earlier.empty() && earlier.rbegin()->first >= static_cast<std::size_t>(study.samples)) {
+      throw InputError(samples_file.string() + " holds sample " +
+                       std::to_string(earlier.rbegin()->first) + ", beyond this run's " +
+                       std::to_string(study.samples) +
+                       " samples: --resume continues the same study (give at least -n " +
+                       std::to_string(earlier.rbegin()->first + 1) + ")");
+    }
+  }
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(study.samples); ++i) {
+    if (i % static_cast<std::size_t>(settings.ranks) != static_cast<std::size_t>(settings.rank))
+      continue;
+    if (earlier.count(i)) continue;
+    indices.push_back(i);
+  }
+  // The file is written anew (header and the earlier rows) so that a row cut off by an
+  // interruption does not remain; rows then follow as samples finish.
+  std::optional<OutputFile> stream;
+  if (writer) {
+    stream.emplace(samples_file);
+    CsvWriter head;
+    head.header(mc_samples_header(runner));
+    std::string text = head.take();
+    for (const auto& [i, s] : earlier) text += mc_sample_row(runner, s) + "\n";
+    stream->write(text);
+    stream->flush();
+  }
+  const bool show = settings.progress && writer && isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last = t0;
+  long finished = 0;
+  const long total = static_cast<long>(indices.size());
+  const auto on_done = [&](const McSample& s) {
+    ++finished;
+    if (writer) {
+      stream->write(mc_sample_row(runner, s) + "\n");
+      if (finished % 256 == 0) stream->flush();
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (show && (std::chrono::duration<double>(now - last).count() > 0.25 || finished == total)) {
+      last = now;
+      const double el = std::chrono::duration<double>(now - t0).count();
+      const double rate = static_cast<double>(finished) / std::max(el, 1e-9);
+      std::fprintf(stderr, "\rcaliber mc: %ld/%ld samples, %.0f/s, ETA %.0f s   ", finished, total,
+                   rate, static_cast<double>(total - finished) / std::max(rate, 1e-9));
+      if (finished == total) std::fprintf(stderr, "\n");
+    }
+  };
+  std::vector<McSample> fresh = runner.run(indices, settings.threads, on_done);
+  FlownSamples out;
+  out.flown = indices.size();
+  out.resumed = earlier.size();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (gather) {
+    fresh = gather(std::move(fresh));
+    if (!writer) return out;
+    for (const McSample& s : fresh) {
+      if (s.index % static_cast<std::size_t>(settings.ranks) != 0) {
+        stream->write(mc_sample_row(runner, s) + "\n");
+      }
+    }
+  }
+  if (writer) stream->close();
+  for (auto& [i, s] : earlier) out.samples.push_back(s);
+  out.samples.insert(out.samples.end(), fresh.begin(), fresh.end());
+  std::sort(out.samples.begin(), out.samples.end(),
+            [](const McSample& a, const McSample& b) { return a.index < b.index; });
+  return out;
 }
 
 }  // namespace
@@ -220,6 +252,330 @@ Sensitivity rank_regression(const std::vector<std::vector<double>>& inputs,
   return s;
 }
 
+std::string failure_kind(const std::string& reason) {
+  std::string why = reason.substr(0, reason.find(" (t ="));
+  const auto colon = why.find(':');
+  if (why.rfind("the rocket tumbles", 0) == 0 && colon != std::string::npos)
+    why = why.substr(0, colon);
+  if (why.rfind("left the aerodynamic tables", 0) == 0) why = "left the aerodynamic tables";
+  return why;
+}
+
+McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& study,
+                                const std::vector<std::string>& input_names,
+                                const std::vector<McSample>& samples) {
+  McSummary m;
+  m.design = design.name;
+  m.study = study;
+  m.input_names = input_names;
+  m.samples = static_cast<long>(samples.size());
+  // Statistics over the successful samples, in index order.
+  const RequirementsConfig& req = design.requirements;
+  long ok = 0, apogee_ok = 0, margin_ok = 0, rail_ok = 0, all_ok = 0;
+  std::vector<std::vector<double>> out_values(kMcOutputCount), in_values(input_names.size());
+  for (const McSample& s : samples) {
+    if (!s.ok) {
+      ++m.failures[failure_kind(s.reason)];
+      continue;
+    }
+    ++ok;
+    for (int k = 0; k < kMcOutputCount; ++k)
+      out_values[static_cast<std::size_t>(k)].push_back(s.outputs[k]);
+    for (std::size_t j = 0; j < s.inputs.size() && j < in_values.size(); ++j)
+      in_values[j].push_back(s.inputs[j]);
+    const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
+    const bool mm = s.outputs[kMarginMin] >= req.static_margin_min &&
+                    s.outputs[kMarginMax] <= req.static_margin_max;
+    const bool r = !design.optimization.min_rail_exit_speed ||
+                   s.outputs[kRailExitSpeed] >= *design.optimization.min_rail_exit_speed;
+    apogee_ok += a;
+    margin_ok += mm;
+    rail_ok += r;
+    all_ok += a && mm && r;
+  }
+  m.failed = m.samples - ok;
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    m.statistics[static_cast<std::size_t>(k)] =
+        output_statistics(out_values[static_cast<std::size_t>(k)]);
+  }
+  const auto add = [&](const char* name, long met) {
+    m.probabilities.push_back({name, met, wilson_interval(met, m.samples)});
+  };
+  add("apogee within the band", apogee_ok);
+  add("static margin within the band over the ascent", margin_ok);
+  // Only when a minimum rail-exit speed is configured (optimization.min_rail_exit_speed).
+  if (design.optimization.min_rail_exit_speed) add("rail-exit speed above the minimum", rail_ok);
+  add("all requirements together", all_ok);
+  for (int k : kRanked) {
+    OutputDrivers d;
+    d.output = k;
+    d.sensitivity = rank_regression(in_values, out_values[static_cast<std::size_t>(k)]);
+    d.order.resize(d.sensitivity.srrc.size());
+    std::iota(d.order.begin(), d.order.end(), 0);
+    std::sort(d.order.begin(), d.order.end(), [&](std::size_t a, std::size_t b) {
+      return std::abs(d.sensitivity.srrc[a]) > std::abs(d.sensitivity.srrc[b]);
+    });
+    m.drivers.push_back(std::move(d));
+  }
+  // Dispersion ellipses of the apogee position: 1, 2, 3 sigma of the sample covariance.
+  const auto& x = out_values[kApogeeDownrange];
+  const auto& y = out_values[kApogeeCrossrange];
+  if (x.size() > 2) {
+    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+    const double my = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const Eigen::Vector2d d(x[i] - mx, y[i] - my);
+      cov += d * d.transpose();
+    }
+    cov /= static_cast<double>(x.size() - 1);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+    for (int s = 1; s <= 3; ++s) {
+      std::vector<std::array<double, 2>> ring;
+      for (int i = 0; i <= 100; ++i) {
+        const double a = 2 * kPi * i / 100.0;
+        const Eigen::Vector2d p =
+            es.eigenvectors() *
+            Eigen::Vector2d(s * std::sqrt(std::max(es.eigenvalues()[0], 0.0)) * std::cos(a),
+                            s * std::sqrt(std::max(es.eigenvalues()[1], 0.0)) * std::sin(a));
+        ring.push_back({mx + p.x(), my + p.y()});
+      }
+      m.ellipses.push_back(std::move(ring));
+    }
+  }
+  return m;
+}
+
+std::string format_mc_text(const McSummary& m) {
+  const MonteCarloConfig& study = m.study;
+  std::ostringstream out;
+  out << "caliber mc: " << m.design << ", study " << study.name << ", " << m.samples << " samples ("
+      << (study.model == FlightModel::rigid_body_6dof ? "6DOF" : "2DOF") << "), seed " << study.seed
+      << "\n"
+      << "  " << m.flown << " flown in " << fixed("%.2f", m.seconds) << " s ("
+      << fixed("%.0f", static_cast<double>(m.flown) / std::max(m.seconds, 1e-9)) << " samples/s)"
+      << (m.resumed == 0 ? "" : ", " + std::to_string(m.resumed) + " resumed from samples.csv")
+      << "\n";
+  out << "  varied:";
+  for (const UncertainParameter& p : study.parameters) {
+    const double k = p.unit.empty() ? 1.0 : unit_factor(p.unit, p.quantity);
+    out << " " << p.path << " " << (p.distribution.mean_is_nominal ? "nominal +- " : "")
+        << p.distribution.describe(k, p.unit) << ";";
+  }
+  if (study.aero_error)
+    out << " aerodynamic error " << study.aero_error->describe(1.0, "") << " on each of C_X..C_n;";
+  out << "\n  " << m.failed << " of " << m.samples << " samples failed";
+  for (const auto& [why, count] : m.failures) out << "; " << count << ": " << why;
+  out << "\n\n  output                          mean        sd       min        1%        5%       "
+         "50%       95%       99%       max   mean-3sd  mean+3sd   std.err\n";
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const McOutputInfo& info = mc_outputs()[k];
+    std::string label = std::string(info.label) + " [" + info.unit + "]";
+    label.resize(std::max<std::size_t>(label.size(), 30), ' ');
+    out << "  " << label;
+    for (double v : statistic_values(m.statistics[static_cast<std::size_t>(k)])) {
+      out << fixed(std::abs(v * info.factor) >= 1000 ? "%10.1f" : "%10.3f", v * info.factor);
+    }
+    out << "\n";
+  }
+  out << "\n  probability of meeting the requirements (failed samples count as not met; 95 % "
+         "Wilson interval)\n";
+  for (const RequirementProbability& p : m.probabilities) {
+    std::string name = p.name;
+    name.resize(48, ' ');
+    const Probability& w = p.probability;
+    out << "  " << name << fixed("%7.2f %%", 100 * w.estimate) << "  ["
+        << fixed("%.2f", 100 * w.low) << ", " << fixed("%.2f", 100 * w.high) << "] %\n";
+  }
+  out << "\n  what drives the spread (standardised rank regression coefficients; R^2 of the rank "
+         "fit)\n";
+  for (const OutputDrivers& d : m.drivers) {
+    if (d.sensitivity.srrc.empty()) continue;
+    std::string label = mc_outputs()[d.output].label;
+    label.resize(28, ' ');
+    out << "  " << label;
+    for (std::size_t r = 0; r < std::min<std::size_t>(3, d.order.size()); ++r) {
+      out << "  " << m.input_names[d.order[r]] << " "
+          << fixed("%+.2f", d.sensitivity.srrc[d.order[r]]);
+    }
+    out << "   (R^2 " << fixed("%.2f", d.sensitivity.r2) << ")\n";
+  }
+  return out.str();
+}
+
+std::string mc_summary_csv(const McSummary& m) {
+  CsvWriter csv;
+  csv.header({"output", "unit", "count", "mean", "sd", "min", "p1", "p5", "p50", "p95", "p99",
+              "max", "minus_3sd", "plus_3sd", "standard_error"});
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const McOutputInfo& info = mc_outputs()[k];
+    const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
+    csv.text(info.column).text(info.unit).integer(s.count);
+    for (double v : statistic_values(s)) csv.number(v * info.factor);
+    csv.end_row();
+  }
+  return csv.take();
+}
+
+std::string mc_summary_json(const McSummary& m) {
+  JsonObject j = JsonObject::object();
+  j["study"] = m.study.name;
+  j["samples"] = m.samples;
+  j["failed"] = m.failed;
+  j["seed"] = m.study.seed;
+  JsonObject outputs = JsonObject::object();
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const McOutputInfo& info = mc_outputs()[k];
+    JsonObject o = JsonObject::object();
+    const auto values = statistic_values(m.statistics[static_cast<std::size_t>(k)]);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      o[kStatisticNames[i]] = json_number(values[i] * info.factor);
+    }
+    outputs[info.column] = std::move(o);
+  }
+  j["outputs"] = std::move(outputs);
+  JsonObject probabilities = JsonObject::object();
+  for (const RequirementProbability& p : m.probabilities) {
+    probabilities[p.name] = {{"estimate", json_number(p.probability.estimate)},
+                             {"low", json_number(p.probability.low)},
+                             {"high", json_number(p.probability.high)}};
+  }
+  j["probabilities"] = std::move(probabilities);
+  JsonObject sensitivity = JsonObject::object();
+  for (const OutputDrivers& d : m.drivers) {
+    JsonObject s = JsonObject::object();
+    if (!d.sensitivity.srrc.empty()) {
+      for (std::size_t i = 0; i < d.sensitivity.srrc.size(); ++i) {
+        s[m.input_names[i]] = json_number(d.sensitivity.srrc[i]);
+      }
+      s["r2"] = json_number(d.sensitivity.r2);
+    }
+    sensitivity[mc_outputs()[d.output].column] = std::move(s);
+  }
+  j["sensitivity"] = std::move(sensitivity);
+  return json_text(j);
+}
+
+std::string mc_ellipses_csv(const McSummary& m) {
+  CsvWriter csv;
+  csv.header({"sigma", "downrange_m", "crossrange_m"});
+  for (std::size_t s = 0; s < m.ellipses.size(); ++s) {
+    for (const auto& p : m.ellipses[s]) {
+      csv.integer(static_cast<long long>(s + 1)).number(p[0]).number(p[1]).end_row();
+    }
+    csv.blank_line();
+  }
+  return csv.take();
+}
+
+std::string mc_gnuplot_script(const McSummary& m, std::size_t first) {
+  std::ostringstream gp;
+  gp << "# Monte Carlo plots written by caliber from samples.csv; rerun with: gnuplot mc.gp\n"
+        "set datafile separator ','\nset terminal pngcairo size 900,650 font ',10' "
+        "noenhanced\nset grid\n"
+        "set style fill solid 0.6\nset key off\n";
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
+    if (!(s.max > s.min)) continue;
+    const McOutputInfo& info = mc_outputs()[k];
+    const double width = (s.max - s.min) * info.factor / 40.0;
+    const std::size_t col = first + static_cast<std::size_t>(k);
+    gp << "set output " << gnuplot_string(std::string("hist_") + info.column + ".png")
+       << "\nset title "
+       << gnuplot_string(std::string(info.label) + " (" + std::to_string(s.count) + " samples)")
+       << "\nset xlabel " << gnuplot_string(std::string(info.label) + " [" + info.unit + "]")
+       << "\nset ylabel 'samples'\nbw = " << format_number(width)
+       << "\nbin(x) = bw*floor(x/bw) + bw/2\n"
+       << "plot 'samples.csv' skip 1 using (strcol(2) eq 'ok' ? bin($" << col
+       << ") : NaN):(1.0) smooth frequency with boxes\n";
+  }
+  if (!m.ellipses.empty()) {
+    gp << "set output 'dispersion.png'\nset title 'apogee position with 1, 2 and 3 sigma "
+          "ellipses'\n"
+          "set xlabel 'downrange [m]'\nset ylabel 'cross-range [m]'\nset size ratio -1\n"
+          "plot 'samples.csv' skip 1 using (strcol(2) eq 'ok' ? $"
+       << first + kApogeeDownrange << " : NaN):" << first + kApogeeCrossrange
+       << " with dots lc 'blue', 'ellipses.csv' skip 1 using 2:3 with lines lw 2 lc 'red'\n";
+  }
+  return gp.str();
+}
+
+std::vector<std::string> mc_samples_header(const MonteCarloRunner& runner) {
+  std::vector<std::string> h{"index", "status", "reason"};
+  for (std::size_t i = 0; i < runner.input_names().size(); ++i) {
+    std::string unit = runner.input_units()[i];
+    for (char& c : unit) {
+      if (c == ' ' || c == '/' || c == '^') c = '_';
+    }
+    h.push_back(runner.input_names()[i] + (unit.empty() ? "" : "_" + unit));
+  }
+  for (const McOutputInfo& o : mc_outputs()) h.emplace_back(o.column);
+  return h;
+}
+
+std::string mc_sample_row(const MonteCarloRunner& runner, const McSample& s) {
+  CsvWriter row;
+  row.integer(static_cast<long long>(s.index)).text(s.ok ? "ok" : "failed").quoted(s.reason);
+  for (std::size_t i = 0; i < runner.input_names().size(); ++i) {
+    row.number(i < s.inputs.size() ? s.inputs[i] * runner.input_factors()[i] : NAN);
+  }
+  for (int k = 0; k < kMcOutputCount; ++k) row.number(s.outputs[k] * mc_outputs()[k].factor);
+  return row.str();
+}
+
+std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& file,
+                                                const MonteCarloRunner& runner) {
+  std::map<std::size_t, McSample> done;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return done;
+  CsvReadOptions options;
+  options.allow_cut_last_record = true;
+  std::vector<CsvRecord> records = read_csv_file(file, options);
+  if (records.empty()) return done;
+  const std::vector<std::string> header = mc_samples_header(runner);
+  std::vector<std::string> found;
+  for (const CsvField& f : records.front().fields) found.push_back(f.text);
+  if (found != header || !records.front().terminated) {
+    throw InputError(
+        file.string() +
+        ": its columns differ from this study's; --resume continues the same study only");
+  }
+  // A last row without its line end was cut by the interruption: it is flown again.
+  if (records.size() > 1 && !records.back().terminated) records.pop_back();
+  const std::size_t ni = runner.input_names().size();
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    const CsvRecord& rec = records[r];
+    require_field_count(rec, header.size(), "the columns of the header");
+    McSample s;
+    s.index = static_cast<std::size_t>(
+        parse_integer(rec.fields[0].text, rec.fields[0].where, 0, 100000000, "a sample index"));
+    const std::string& status = rec.fields[1].text;
+    if (status != "ok" && status != "failed") {
+      throw InputError(rec.fields[1].where.describe() + ": expected ok or failed, got '" + status +
+                       "'");
+    }
+    s.ok = status == "ok";
+    s.reason = rec.fields[2].text;
+    // A successful sample has every value; a failed one may lack some (written as nan).
+    auto value = [&](const CsvField& f, const std::string& column) {
+      return s.ok ? csv_number(f, "a number (" + column + ")")
+                  : csv_number_or_nan(f, "a number or nan (" + column + ")");
+    };
+    for (std::size_t i = 0; i < ni; ++i) {
+      s.inputs.push_back(value(rec.fields[3 + i], header[3 + i]) / runner.input_factors()[i]);
+    }
+    for (int k = 0; k < kMcOutputCount; ++k) {
+      const std::size_t at = 3 + ni + static_cast<std::size_t>(k);
+      s.outputs[k] = value(rec.fields[at], header[at]) / mc_outputs()[k].factor;
+    }
+    if (!done.emplace(s.index, s).second) {
+      throw InputError(rec.fields[0].where.describe() + ": sample " + std::to_string(s.index) +
+                       " appears twice");
+    }
+  }
+  return done;
+}
+
 std::string run_monte_carlo_study(
     const ConfigSource& source, const std::vector<Override>& overrides,
     const std::optional<std::string>& study_file, const McRunSettings& settings,
@@ -234,283 +590,24 @@ std::string run_monte_carlo(
     const std::filesystem::path& dir,
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
   const MonteCarloRunner runner(design, study);
-  const bool writer = settings.rank == 0;
-  if (writer) make_output_dir(dir);
-  const std::filesystem::path samples_file = dir / "samples.csv";
-  std::map<std::size_t, McSample> earlier;
-  if (settings.resume) {
-    if (settings.ranks > 1) throw InputError("--resume runs in one process (not under mpirun)");
-    earlier = read_samples(samples_file, runner);
-  }
-  std::vector<std::size_t> indices;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(study.samples); ++i) {
-    if (i % static_cast<std::size_t>(settings.ranks) != static_cast<std::size_t>(settings.rank))
-      continue;
-    if (earlier.count(i)) continue;
-    indices.push_back(i);
-  }
-  std::ofstream stream;
-  if (writer) {
-    const bool fresh = !settings.resume || earlier.empty();
-    stream.open(samples_file, fresh ? std::ios::trunc : std::ios::app);
-    if (!stream) throw InputError(samples_file.string() + ": cannot write the samples");
-    if (fresh) stream << header(runner) << '\n';
-    if (!fresh) {
-      // Rewrite so that a cut-off last line from the interruption does not remain.
-      stream.close();
-      stream.open(samples_file, std::ios::trunc);
-      stream << header(runner) << '\n';
-      for (const auto& [i, s] : earlier) stream << row(runner, s) << '\n';
-    }
-  }
-  const bool show = settings.progress && writer && isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last = t0;
-  long finished = 0;
-  const long total = static_cast<long>(indices.size());
-  const auto on_done = [&](const McSample& s) {
-    ++finished;
-    if (writer) {
-      stream << row(runner, s) << '\n';
-      if (finished % 256 == 0) stream.flush();
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (show && (std::chrono::duration<double>(now - last).count() > 0.25 || finished == total)) {
-      last = now;
-      const double el = std::chrono::duration<double>(now - t0).count();
-      const double rate = finished / std::max(el, 1e-9);
-      std::fprintf(stderr, "\rcaliber mc: %ld/%ld samples, %.0f/s, ETA %.0f s   ", finished, total,
-                   rate, (total - finished) / std::max(rate, 1e-9));
-      if (finished == total) std::fprintf(stderr, "\n");
-    }
-  };
-  std::vector<McSample> fresh = runner.run(indices, settings.threads, on_done);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (gather) {
-    fresh = gather(std::move(fresh));
-    if (!writer) return "";
-    for (const McSample& s : fresh) {
-      if (static_cast<int>(s.index % static_cast<std::size_t>(settings.ranks)) != 0)
-        stream << row(runner, s) << '\n';
-    }
-  }
-  stream.flush();
-  std::vector<McSample> all;
-  for (auto& [i, s] : earlier) all.push_back(s);
-  all.insert(all.end(), fresh.begin(), fresh.end());
-  std::sort(all.begin(), all.end(),
-            [](const McSample& a, const McSample& b) { return a.index < b.index; });
-
-  // Statistics over the successful samples, in index order.
-  const RequirementsConfig& req = design.requirements;
-  long ok = 0, apogee_ok = 0, margin_ok = 0, rail_ok = 0, all_ok = 0;
-  std::map<std::string, int> failures;
-  std::vector<std::vector<double>> out_values(kMcOutputCount),
-      in_values(runner.input_names().size());
-  for (const McSample& s : all) {
-    if (!s.ok) {
-      std::string why = s.reason.substr(0, s.reason.find(" (t ="));
-      const auto colon = why.find(':');
-      if (why.rfind("the rocket tumbles", 0) == 0 && colon != std::string::npos)
-        why = why.substr(0, colon);
-      if (why.rfind("left the aerodynamic tables", 0) == 0) why = "left the aerodynamic tables";
-      ++failures[why];
-      continue;
-    }
-    ++ok;
-    for (int k = 0; k < kMcOutputCount; ++k)
-      out_values[static_cast<std::size_t>(k)].push_back(s.outputs[k]);
-    for (std::size_t j = 0; j < s.inputs.size(); ++j) in_values[j].push_back(s.inputs[j]);
-    const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
-    const bool m = s.outputs[kMarginMin] >= req.static_margin_min &&
-                   s.outputs[kMarginMax] <= req.static_margin_max;
-    const bool r = !design.optimization.min_rail_exit_speed ||
-                   s.outputs[kRailExitSpeed] >= *design.optimization.min_rail_exit_speed;
-    apogee_ok += a;
-    margin_ok += m;
-    rail_ok += r;
-    all_ok += a && m && r;
-  }
-  const long n = static_cast<long>(all.size());
-  std::ostringstream out, summary_csv, json;
-  out << "caliber mc: " << design.name << ", study " << study.name << ", " << n << " samples ("
-      << (study.model == FlightModel::rigid_body_6dof ? "6DOF" : "2DOF") << "), seed " << study.seed
-      << "\n"
-      << "  " << indices.size() << " flown in " << fixed("%.2f", seconds) << " s ("
-      << fixed("%.0f", static_cast<double>(indices.size()) / std::max(seconds, 1e-9))
-      << " samples/s)"
-      << (earlier.empty() ? ""
-                          : ", " + std::to_string(earlier.size()) + " resumed from samples.csv")
-      << "\n";
-  out << "  varied:";
-  for (const UncertainParameter& p : study.parameters) {
-    const double k = p.unit.empty() ? 1.0 : unit_factor(p.unit, p.quantity);
-    out << " " << p.path << " " << (p.distribution.mean_is_nominal ? "nominal +- " : "")
-        << p.distribution.describe(k, p.unit) << ";";
-  }
-  if (study.aero_error)
-    out << " aerodynamic error " << study.aero_error->describe(1.0, "") << " on each of C_X..C_n;";
-  out << "\n  " << n - ok << " of " << n << " samples failed";
-  for (const auto& [why, count] : failures) out << "; " << count << ": " << why;
-  out << "\n\n  output                          mean        sd       min        1%        5%       "
-         "50%       95%       99%       max   mean-3sd  mean+3sd   std.err\n";
-  summary_csv
-      << "output,unit,count,mean,sd,min,p1,p5,p50,p95,p99,max,minus_3sd,plus_3sd,standard_error\n";
-  json << "{\n  \"study\": \"" << study.name << "\",\n  \"samples\": " << n
-       << ",\n  \"failed\": " << n - ok << ",\n  \"seed\": " << study.seed
-       << ",\n  \"outputs\": {\n";
-  for (int k = 0; k < kMcOutputCount; ++k) {
-    const McOutputInfo& info = mc_outputs()[k];
-    const OutputStatistics s = output_statistics(out_values[static_cast<std::size_t>(k)]);
-    const double f = info.factor;
-    std::string label = std::string(info.label) + " [" + info.unit + "]";
-    label.resize(std::max<std::size_t>(label.size(), 30), ' ');
-    out << "  " << label;
-    for (double v : {s.mean, s.sd, s.min, s.p1, s.p5, s.p50, s.p95, s.p99, s.max, s.mean - 3 * s.sd,
-                     s.mean + 3 * s.sd, s.standard_error}) {
-      out << fixed(std::abs(v * f) >= 1000 ? "%10.1f" : "%10.3f", v * f);
-    }
-    out << "\n";
-    summary_csv << info.column << ',' << info.unit << ',' << s.count;
-    json << "    \"" << info.column << "\": {";
-    const char* names[] = {"mean", "sd",  "min", "p1",        "p5",       "p50",
-                           "p95",  "p99", "max", "minus_3sd", "plus_3sd", "standard_error"};
-    int i = 0;
-    for (double v : {s.mean, s.sd, s.min, s.p1, s.p5, s.p50, s.p95, s.p99, s.max, s.mean - 3 * s.sd,
-                     s.mean + 3 * s.sd, s.standard_error}) {
-      summary_csv << ',' << format_number(v * f);
-      json << (i ? ", " : "") << "\"" << names[i]
-           << "\": " << (std::isfinite(v) ? format_number(v * f) : "null");
-      ++i;
-    }
-    summary_csv << '\n';
-    json << "}" << (k + 1 < kMcOutputCount ? "," : "") << "\n";
-  }
-  json << "  },\n  \"probabilities\": {\n";
-  out << "\n  probability of meeting the requirements (failed samples count as not met; 95 % "
-         "Wilson interval)\n";
-  const struct {
-    const char* name;
-    long k;
-  } probs[] = {{"apogee within the band", apogee_ok},
-               {"static margin within the band over the ascent", margin_ok},
-               {"rail-exit speed above the minimum", rail_ok},
-               {"all requirements together", all_ok}};
-  int pi = 0;
-  const bool has_rail_minimum = design.optimization.min_rail_exit_speed.has_value();
-  for (const auto& p : probs) {
-    if (!has_rail_minimum && std::string(p.name).rfind("rail-exit", 0) == 0) {
-      ++pi;
-      continue;  // no minimum rail-exit speed configured (optimization.min_rail_exit_speed)
-    }
-    const Probability w = wilson_interval(p.k, n);
-    std::string name = p.name;
-    name.resize(48, ' ');
-    out << "  " << name << fixed("%7.2f %%", 100 * w.estimate) << "  ["
-        << fixed("%.2f", 100 * w.low) << ", " << fixed("%.2f", 100 * w.high) << "] %\n";
-    json << "    \"" << p.name << "\": {\"estimate\": " << format_number(w.estimate)
-         << ", \"low\": " << format_number(w.low) << ", \"high\": " << format_number(w.high) << "}"
-         << (++pi < 4 ? "," : "") << "\n";
-  }
-  json << "  },\n  \"sensitivity\": {\n";
-  out << "\n  what drives the spread (standardised rank regression coefficients; R^2 of the rank "
-         "fit)\n";
-  const int ranked[] = {kApogee,        kMaxSpeed,    kMaxAcceleration,
-                        kRailExitSpeed, kApogeeSpeed, kMarginRailExit};
-  int si = 0;
-  for (int k : ranked) {
-    const Sensitivity sens = rank_regression(in_values, out_values[static_cast<std::size_t>(k)]);
-    json << "    \"" << mc_outputs()[k].column << "\": {";
-    if (sens.srrc.empty()) {
-      json << "}" << (++si < 6 ? "," : "") << "\n";
-      continue;
-    }
-    std::vector<std::size_t> order(sens.srrc.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return std::abs(sens.srrc[a]) > std::abs(sens.srrc[b]);
-    });
-    std::string label = mc_outputs()[k].label;
-    label.resize(28, ' ');
-    out << "  " << label;
-    for (std::size_t r = 0; r < std::min<std::size_t>(3, order.size()); ++r) {
-      out << "  " << runner.input_names()[order[r]] << " " << fixed("%+.2f", sens.srrc[order[r]]);
-    }
-    out << "   (R^2 " << fixed("%.2f", sens.r2) << ")\n";
-    for (std::size_t j = 0; j < order.size(); ++j) {
-      json << (j ? ", " : "") << "\"" << runner.input_names()[j]
-           << "\": " << format_number(sens.srrc[j]);
-    }
-    json << ", \"r2\": " << format_number(sens.r2) << "}" << (++si < 6 ? "," : "") << "\n";
-  }
-  json << "  }\n}\n";
-  write_text_file(dir / "summary.csv", summary_csv.str());
-  write_text_file(dir / "summary.json", json.str());
+  const FlownSamples flown = fly_samples(runner, settings, dir, gather);
+  if (settings.rank != 0) return "";
+  McSummary summary = summarise_monte_carlo(design, study, runner.input_names(), flown.samples);
+  summary.flown = flown.flown;
+  summary.resumed = flown.resumed;
+  summary.seconds = flown.seconds;
+  write_text_file(dir / "summary.csv", mc_summary_csv(summary));
+  write_text_file(dir / "summary.json", mc_summary_json(summary));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(design));
-  // Dispersion ellipses of the apogee position: 1, 2, 3 sigma of the sample covariance.
-  {
-    const auto& x = out_values[kApogeeDownrange];
-    const auto& y = out_values[kApogeeCrossrange];
-    std::ostringstream e;
-    e << "sigma,downrange_m,crossrange_m\n";
-    if (x.size() > 2) {
-      const double mx = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
-      const double my = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
-      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const Eigen::Vector2d d(x[i] - mx, y[i] - my);
-        cov += d * d.transpose();
-      }
-      cov /= static_cast<double>(x.size() - 1);
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
-      for (int s = 1; s <= 3; ++s) {
-        for (int i = 0; i <= 100; ++i) {
-          const double a = 2 * kPi * i / 100.0;
-          const Eigen::Vector2d p =
-              es.eigenvectors() *
-              Eigen::Vector2d(s * std::sqrt(std::max(es.eigenvalues()[0], 0.0)) * std::cos(a),
-                              s * std::sqrt(std::max(es.eigenvalues()[1], 0.0)) * std::sin(a));
-          e << s << ',' << format_number(mx + p.x()) << ',' << format_number(my + p.y()) << '\n';
-        }
-        e << '\n';
-      }
-    }
-    write_text_file(dir / "ellipses.csv", e.str());
-  }
+  write_text_file(dir / "ellipses.csv", mc_ellipses_csv(summary));
+  bool plotted = false;
   if (gnuplot_available()) {
-    std::ostringstream gp;
-    gp << "# Monte Carlo plots written by caliber from samples.csv; rerun with: gnuplot mc.gp\n"
-          "set datafile separator ','\nset terminal pngcairo size 900,650 font ',10' "
-          "noenhanced\nset grid\n"
-          "set style fill solid 0.6\nset key off\n";
-    const std::size_t first = 4 + runner.input_names().size();
-    for (int k = 0; k < kMcOutputCount; ++k) {
-      const OutputStatistics s = output_statistics(out_values[static_cast<std::size_t>(k)]);
-      if (!(s.max > s.min)) continue;
-      const double f = mc_outputs()[k].factor;
-      const double width = (s.max - s.min) * f / 40.0;
-      const std::size_t col = first + static_cast<std::size_t>(k);
-      gp << "set output 'hist_" << mc_outputs()[k].column << ".png'\nset title '"
-         << mc_outputs()[k].label << " (" << s.count << " samples)'\nset xlabel '"
-         << mc_outputs()[k].label << " [" << mc_outputs()[k].unit
-         << "]'\nset ylabel 'samples'\nbw = " << format_number(width)
-         << "\nbin(x) = bw*floor(x/bw) + bw/2\n"
-         << "plot 'samples.csv' skip 1 using (strcol(2) eq 'ok' ? bin($" << col
-         << ") : NaN):(1.0) smooth frequency with boxes\n";
-    }
-    gp << "set output 'dispersion.png'\nset title 'apogee position with 1, 2 and 3 sigma "
-          "ellipses'\n"
-          "set xlabel 'downrange [m]'\nset ylabel 'cross-range [m]'\nset size ratio -1\n"
-          "plot 'samples.csv' skip 1 using (strcol(2) eq 'ok' ? $"
-       << first + kApogeeDownrange << " : NaN):" << first + kApogeeCrossrange
-       << " with dots lc 'blue', 'ellipses.csv' skip 1 using 2:3 with lines lw 2 lc 'red'\n";
-    write_text_file(dir / "mc.gp", gp.str());
-    run_gnuplot(dir / "mc.gp");
+    write_text_file(dir / "mc.gp", mc_gnuplot_script(summary, 4 + runner.input_names().size()));
+    plotted = run_gnuplot(dir / "mc.gp");
   }
-  out << "\nwrote " << dir.string() << "/samples.csv, summary.csv, summary.json"
-      << (gnuplot_available() ? ", histograms and dispersion.png" : "") << "\n";
-  return out.str();
+  return format_mc_text(summary) + "\nwrote " + dir.string() +
+         "/samples.csv, summary.csv, summary.json" +
+         (plotted ? ", histograms and dispersion.png" : "") + "\n";
 }
 
 std::string replay_monte_carlo_sample(const ConfigSource& source,
@@ -533,22 +630,22 @@ std::string replay_monte_carlo_sample(const ConfigSource& source,
   }
   out << "\n";
   make_output_dir(dir);
+  const std::string name = "replay_" + std::to_string(index);
   if (ls.study.model == FlightModel::rigid_body_6dof) {
     Flight6DOptions o = runner.options_6dof();
     o.record_trajectory = true;
     const Flight6DOutput f = fly_6dof(runner.vehicle_6dof(c, aero), o);
     out << format_table("6DOF flight of the sample", flight6d_rows(f.result));
-    write_trajectory6d_csv(dir / ("replay_" + std::to_string(index) + ".csv"), f.trajectory);
+    write_trajectory6d_csv(dir / (name + ".csv"), f.trajectory);
   } else {
     Flight2DOptions o = runner.options_2dof();
     o.record_trajectory = true;
-    const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c), o);
+    const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c, aero), o);
     out << format_table("2DOF flight of the sample", flight_rows(f.result));
-    write_trajectory_csv(dir / ("replay_" + std::to_string(index) + ".csv"), f.trajectory);
+    write_trajectory_csv(dir / (name + ".csv"), f.trajectory);
   }
-  write_text_file(dir / ("replay_" + std::to_string(index) + ".yaml"), resolved_config_yaml(c));
-  out << "wrote " << (dir / ("replay_" + std::to_string(index) + ".csv")).string()
-      << " and the sample's configuration\n";
+  write_text_file(dir / (name + ".yaml"), resolved_config_yaml(c));
+  out << "wrote " << (dir / (name + ".csv")).string() << " and the sample's configuration\n";
   return out.str();
 }
 

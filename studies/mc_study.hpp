@@ -1,7 +1,13 @@
 #pragma once
-// `caliber mc`: a Monte Carlo robustness check of a design, its statistics, files and plots.
+// `caliber mc`: a Monte Carlo robustness check of a design. Flying the samples (streamed to
+// samples.csv, resumable), their statistics (McSummary, computed from the samples alone) and
+// the renderers (printed text, summary CSV and JSON, dispersion ellipses, gnuplot script) are
+// separate functions; run_monte_carlo strings them together.
+#include <array>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +41,67 @@ struct Sensitivity {
 Sensitivity rank_regression(const std::vector<std::vector<double>>& inputs,
                             const std::vector<double>& output);
 
+/// One requirement's probability over all samples (a failed sample does not meet it).
+struct RequirementProbability {
+  std::string name;
+  long met = 0;
+  Probability probability;
+};
+
+/// What drives one output's spread.
+struct OutputDrivers {
+  int output = 0;                  ///< McOutput
+  Sensitivity sensitivity;         ///< empty when there are too few successful samples
+  std::vector<std::size_t> order;  ///< inputs by decreasing |SRRC|
+};
+
+/// The statistics of a Monte Carlo run, computed from its samples (SI values).
+struct McSummary {
+  std::string design;  ///< the design's name
+  MonteCarloConfig study;
+  std::vector<std::string> input_names;
+  long samples = 0, failed = 0;
+  std::map<std::string, int> failures;  ///< failed samples by kind of failure
+  std::size_t flown = 0, resumed = 0;   ///< flown by this run, read back from samples.csv
+  double seconds = 0.0;                 ///< [s] wall time of the flights of this run
+  std::array<OutputStatistics, kMcOutputCount> statistics;
+  std::vector<RequirementProbability> probabilities;  ///< those that apply to the design
+  std::vector<OutputDrivers> drivers;                 ///< apogee, max speed, ... in print order
+  /// Apogee positions' 1, 2 and 3 sigma ellipses of the sample covariance: for each sigma,
+  /// 101 (downrange, cross-range) points [m]; empty with fewer than 3 successful samples.
+  std::vector<std::vector<std::array<double, 2>>> ellipses;
+};
+
+/// The statistics of samples of `study` on `design` (their inputs named `input_names`).
+McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& study,
+                                const std::vector<std::string>& input_names,
+                                const std::vector<McSample>& samples);
+
+/// The kind of failure of a sample, for counting ("left the aerodynamic tables", ...).
+std::string failure_kind(const std::string& reason);
+
+/// The printed summary (without the list of files written).
+std::string format_mc_text(const McSummary& summary);
+/// summary.csv: one row of statistics per output, in report units.
+std::string mc_summary_csv(const McSummary& summary);
+/// summary.json: study, counts, statistics, probabilities and sensitivities.
+std::string mc_summary_json(const McSummary& summary);
+/// ellipses.csv: sigma, downrange_m, crossrange_m, a blank line after each ellipse.
+std::string mc_ellipses_csv(const McSummary& summary);
+/// mc.gp: a histogram per output that varies and the dispersion plot, from samples.csv
+/// (whose first output is column `first_output_column`, 1-based) and ellipses.csv.
+std::string mc_gnuplot_script(const McSummary& summary, std::size_t first_output_column);
+
+/// samples.csv: its header and one sample's row (inputs and outputs in report units).
+std::vector<std::string> mc_samples_header(const MonteCarloRunner& runner);
+std::string mc_sample_row(const MonteCarloRunner& runner, const McSample& sample);
+/// Reads the rows of an earlier (interrupted) run of the same study back; the last row may
+/// be cut off by the interruption and is then dropped. Values were written in the shortest
+/// form that reads back exactly, so a resumed run ends with the same numbers. Throws
+/// InputError with file:line:column for anything else that is not such a row.
+std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& file,
+                                                const MonteCarloRunner& runner);
+
 struct McRunSettings {
   std::optional<int> samples;
   std::optional<long> seed;
@@ -54,6 +121,8 @@ std::string run_monte_carlo_study(
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
 
 /// The same for a design and study already loaded (the study's nominal changes applied).
+/// Writes samples.csv, summary.csv, summary.json, ellipses.csv, config.resolved.yaml and,
+/// with gnuplot, mc.gp and its plots. Returns "" on MPI ranks other than 0.
 std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,

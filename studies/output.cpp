@@ -1,16 +1,12 @@
 #include "studies/output.hpp"
 
-#include <array>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
-#include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/csv.hpp"
+#include "studies/json_output.hpp"
 
 namespace caliber {
 
@@ -58,25 +54,6 @@ std::vector<OutputRow> flight6d_rows(const Flight6DResult& r) {
   return rows;
 }
 
-void write_trajectory6d_csv(const std::filesystem::path& file,
-                            const std::vector<Trajectory6DSample>& samples) {
-  std::ostringstream out;
-  out << "time_s,x_m,y_m,altitude_m,vx_mps,vy_mps,vz_mps,speed_mps,psi_deg,theta_deg,phi_deg,"
-         "p_degps,q_degps,r_degps,alpha_deg,beta_deg,mach,dynamic_pressure_Pa,static_margin_cal,on_"
-         "rail\n";
-  for (const Trajectory6DSample& s : samples) {
-    for (double v : {s.time, s.position.x(), s.position.y(), -s.position.z(), s.velocity.x(),
-                     s.velocity.y(), s.velocity.z(), s.velocity.norm(), rad_to_deg(s.psi),
-                     rad_to_deg(s.theta), rad_to_deg(s.phi), rad_to_deg(s.rates.x()),
-                     rad_to_deg(s.rates.y()), rad_to_deg(s.rates.z()), rad_to_deg(s.alpha),
-                     rad_to_deg(s.beta), s.mach, s.dynamic_pressure, s.static_margin}) {
-      out << format_number(v) << ',';
-    }
-    out << (s.on_rail ? 1 : 0) << '\n';
-  }
-  write_text_file(file, out.str());
-}
-
 std::string format_table(const std::string& title, const std::vector<OutputRow>& rows) {
   std::size_t width = 8;
   for (const auto& row : rows) width = std::max(width, row.label.size());
@@ -94,99 +71,71 @@ std::string format_table(const std::string& title, const std::vector<OutputRow>&
   return out.str();
 }
 
-namespace {
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      std::array<char, 8> buf{};
-      std::snprintf(buf.data(), buf.size(), "\\u%04x", c);
-      out += buf.data();
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-}  // namespace
-
 std::string format_json(const std::vector<OutputRow>& rows,
                         const std::vector<std::pair<std::string, std::string>>& extra) {
-  std::ostringstream out;
-  out << "{\n";
-  bool first = true;
-  for (const auto& [k, v] : extra) {
-    out << (first ? "" : ",\n") << "  " << json_string(k) << ": " << json_string(v);
-    first = false;
-  }
-  for (const auto& row : rows) {
-    out << (first ? "" : ",\n") << "  " << json_string(row.key) << ": "
-        << (std::isfinite(row.value) ? format_number(row.value) : "null");
-    first = false;
-  }
-  out << "\n}\n";
-  return out.str();
+  JsonObject j = JsonObject::object();
+  for (const auto& [k, v] : extra) j[k] = v;
+  for (const auto& row : rows) j[row.key] = json_number(row.value);
+  return json_text(j);
 }
 
-void make_output_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create the output directory: " + ec.message());
+std::string trajectory6d_csv(const std::vector<Trajectory6DSample>& samples) {
+  CsvWriter csv;
+  csv.header({"time_s",
+              "x_m",
+              "y_m",
+              "altitude_m",
+              "vx_mps",
+              "vy_mps",
+              "vz_mps",
+              "speed_mps",
+              "psi_deg",
+              "theta_deg",
+              "phi_deg",
+              "p_degps",
+              "q_degps",
+              "r_degps",
+              "alpha_deg",
+              "beta_deg",
+              "mach",
+              "dynamic_pressure_Pa",
+              "static_margin_cal",
+              "on_rail"});
+  for (const Trajectory6DSample& s : samples) {
+    csv.numbers({s.time, s.position.x(), s.position.y(), -s.position.z(), s.velocity.x(),
+                 s.velocity.y(), s.velocity.z(), s.velocity.norm(), rad_to_deg(s.psi),
+                 rad_to_deg(s.theta), rad_to_deg(s.phi), rad_to_deg(s.rates.x()),
+                 rad_to_deg(s.rates.y()), rad_to_deg(s.rates.z()), rad_to_deg(s.alpha),
+                 rad_to_deg(s.beta), s.mach, s.dynamic_pressure, s.static_margin})
+        .integer(s.on_rail ? 1 : 0)
+        .end_row();
+  }
+  return csv.take();
 }
 
-void write_text_file(const std::filesystem::path& file, const std::string& text) {
-  if (file.has_parent_path()) make_output_dir(file.parent_path());
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw InputError(file.string() + ": cannot write the file");
+std::string trajectory_csv(const std::vector<TrajectorySample>& samples) {
+  CsvWriter csv;
+  csv.header({"time_s", "downrange_m", "altitude_m", "velocity_x_mps", "velocity_up_mps",
+              "speed_mps", "mach", "acceleration_mps2", "thrust_N", "drag_N", "mass_kg",
+              "dynamic_pressure_Pa", "flight_path_angle_deg", "on_rail"});
+  for (const TrajectorySample& s : samples) {
+    csv.numbers({s.time, s.downrange, s.altitude, s.velocity_x, s.velocity_up, s.speed, s.mach,
+                 s.acceleration, s.thrust, s.drag, s.mass, s.dynamic_pressure,
+                 rad_to_deg(s.flight_path_angle)})
+        .integer(s.on_rail ? 1 : 0)
+        .end_row();
+  }
+  return csv.take();
 }
 
 void write_trajectory_csv(const std::filesystem::path& file,
                           const std::vector<TrajectorySample>& samples) {
-  std::ostringstream out;
-  out << "time_s,downrange_m,altitude_m,velocity_x_mps,velocity_up_mps,speed_mps,mach,"
-         "acceleration_mps2,thrust_N,drag_N,mass_kg,dynamic_pressure_Pa,flight_path_angle_deg,"
-         "on_rail\n";
-  for (const TrajectorySample& s : samples) {
-    for (double v : {s.time, s.downrange, s.altitude, s.velocity_x, s.velocity_up, s.speed, s.mach,
-                     s.acceleration, s.thrust, s.drag, s.mass, s.dynamic_pressure,
-                     rad_to_deg(s.flight_path_angle)}) {
-      out << format_number(v) << ',';
-    }
-    out << (s.on_rail ? 1 : 0) << '\n';
-  }
-  write_text_file(file, out.str());
+  write_text_file(file, trajectory_csv(samples));
 }
 
-bool gnuplot_available() {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const std::filesystem::path candidate = std::filesystem::path(dir) / "gnuplot";
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(candidate, ec)) return true;
-  }
-  return false;
-}
-
-bool run_gnuplot(const std::filesystem::path& script) {
-  const std::filesystem::path dir = script.parent_path().empty() ? "." : script.parent_path();
-  const std::string command =
-      "cd '" + dir.string() + "' && gnuplot '" + script.filename().string() + "' 2>gnuplot.log";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::cerr << "caliber: gnuplot failed on " << script.string() << " (see "
-              << (dir / "gnuplot.log").string() << "); the CSV data are written\n";
-    return false;
-  }
-  std::error_code ec;
-  std::filesystem::remove(dir / "gnuplot.log", ec);
-  return true;
+void write_trajectory6d_csv(const std::filesystem::path& file,
+                            const std::vector<Trajectory6DSample>& samples) {
+  write_text_file(file, trajectory6d_csv(samples));
 }
 
 }  // namespace caliber

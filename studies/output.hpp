@@ -1,11 +1,14 @@
 #pragma once
-// Writing results where users can take them: CSV tables, flat JSON objects, gnuplot plots.
+// Results where users can take them: named rows printed as a table or JSON, trajectories as
+// CSV. Files are written through lib/io/output_file.hpp (every write checked) and lib/io/csv.hpp
+// (RFC 4180 quoting, exact numbers).
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "lib/core/numbers.hpp"
+#include "lib/io/output_file.hpp"
 #include "sim/flight6d.hpp"
 #include "sim/flight_result.hpp"
 
@@ -25,33 +28,25 @@ std::vector<OutputRow> flight_rows(const FlightResult& r);
 /// The 6DOF summary: flight_rows plus apogee position, horizontal speed, max angle of attack.
 std::vector<OutputRow> flight6d_rows(const Flight6DResult& r);
 
-/// Writes a 6DOF trajectory as CSV: t, position, velocity, Euler angles, rates, alpha, beta,
-/// Mach, dynamic pressure, static margin (units in the headers, angles in degrees).
-void write_trajectory6d_csv(const std::filesystem::path& file,
-                            const std::vector<Trajectory6DSample>& samples);
-
-/// Prints rows as an aligned table with units.
+/// Rows as an aligned table with units under a title.
 std::string format_table(const std::string& title, const std::vector<OutputRow>& rows);
 
-/// Rows as a JSON object {"key": value, ...}; `extra` are string fields put first.
+/// Rows as a JSON object {"key": value, ...} (null where a value does not exist); `extra` are
+/// string fields put first. Any text is escaped (quotes, backslashes, control characters).
 std::string format_json(const std::vector<OutputRow>& rows,
                         const std::vector<std::pair<std::string, std::string>>& extra = {});
 
-/// Writes a 2DOF trajectory as CSV with units in the headers.
+/// A 2DOF trajectory as CSV text with units in the headers.
+std::string trajectory_csv(const std::vector<TrajectorySample>& samples);
+
+/// A 6DOF trajectory as CSV text: t, position, velocity, Euler angles, rates, alpha, beta,
+/// Mach, dynamic pressure, static margin (units in the headers, angles in degrees).
+std::string trajectory6d_csv(const std::vector<Trajectory6DSample>& samples);
+
+/// The same written to a file (OutputError when it cannot be).
 void write_trajectory_csv(const std::filesystem::path& file,
                           const std::vector<TrajectorySample>& samples);
-
-/// Writes text to a file, creating its directory; throws InputError when it cannot.
-void write_text_file(const std::filesystem::path& file, const std::string& text);
-
-/// Creates an output directory (and parents); throws InputError when it cannot.
-void make_output_dir(const std::filesystem::path& dir);
-
-/// True when a gnuplot executable is on the PATH.
-bool gnuplot_available();
-
-/// Runs `gnuplot script` inside the script's directory; returns false (and says why on
-/// stderr) when it fails. The script stays beside the data so users can restyle the plot.
-bool run_gnuplot(const std::filesystem::path& script);
+void write_trajectory6d_csv(const std::filesystem::path& file,
+                            const std::vector<Trajectory6DSample>& samples);
 
 }  // namespace caliber

@@ -6,8 +6,9 @@
 
 #include "lib/core/units.hpp"
 #include "lib/environment/wind.hpp"
-#include "sim/flight6d.hpp"
+#include "lib/io/csv.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 
@@ -45,8 +46,11 @@ ResponseMetrics response_metrics(const std::vector<double>& t, const std::vector
   return m;
 }
 
-std::string run_response_study(const Config& c, const std::filesystem::path& dir) {
-  make_output_dir(dir);
+std::string ResponseRun::file() const {
+  return case_name + (damping ? "_damped" : "_undamped") + ".csv";
+}
+
+ResponseStudy compute_response_study(const Config& c) {
   struct Case {
     const char* name;
     double alpha_deg, beta_deg, wind;
@@ -61,15 +65,14 @@ std::string run_response_study(const Config& c, const std::filesystem::path& dir
   o.integrator.output_interval = 0.01;
   o.record_trajectory = true;
   o.tumble_alpha = kPi;  // a free-flight study reports what happens
-  std::ostringstream out, summary;
-  out << "caliber response: " << c.name << ", free flight at 100 m/s, no gravity, "
-      << c.site.altitude << " m, mass " << base.mass.empty.mass << " kg, CG " << base.mass.empty.cg
-      << " m, Iy " << base.mass.empty.inertia.y() << " kg m^2, 20 s\n"
-      << "  case                  damping  signal  amplitude [deg]  settling [s]  omega_d [rad/s]  "
-         "f_d [Hz]\n";
-  summary << "case,damping,signal,amplitude_deg,settling_time_s,damped_frequency_radps,damped_"
-             "frequency_hz\n";
+  ResponseStudy study;
+  study.design = c.name;
+  study.altitude = c.site.altitude;
+  study.mass = base.mass.empty.mass;
+  study.cg = base.mass.empty.cg;
+  study.pitch_inertia = base.mass.empty.inertia.y();
   for (const Case& cs : cases) {
+    study.cases.push_back(cs.name);
     for (bool damping : {true, false}) {
       RigidBodyVehicle v = base;
       v.damping = damping;
@@ -78,65 +81,110 @@ std::string run_response_study(const Config& c, const std::filesystem::path& dir
       start.speed = 100.0;
       start.alpha = deg_to_rad(cs.alpha_deg);
       start.beta = deg_to_rad(cs.beta_deg);
-      const auto traj = fly_6dof_free(v, o, start).trajectory;
+      ResponseRun run;
+      run.case_name = cs.name;
+      run.damping = damping;
+      run.trajectory = fly_6dof_free(v, o, start).trajectory;
       std::vector<double> t, a, b;
-      std::ostringstream csv;
-      csv << "time_s,alpha_deg,beta_deg,theta_deg,psi_deg,phi_deg,p_degps,q_degps,r_degps\n";
-      for (const auto& s : traj) {
+      for (const auto& s : run.trajectory) {
         t.push_back(s.time);
         a.push_back(s.alpha);
         b.push_back(s.beta);
-        for (double x : {s.time, rad_to_deg(s.alpha), rad_to_deg(s.beta), rad_to_deg(s.theta),
-                         rad_to_deg(s.psi), rad_to_deg(s.phi), rad_to_deg(s.rates.x()),
-                         rad_to_deg(s.rates.y())}) {
-          csv << format_number(x) << ',';
-        }
-        csv << format_number(rad_to_deg(s.rates.z())) << '\n';
       }
-      const std::string file = std::string(cs.name) + (damping ? "_damped" : "_undamped") + ".csv";
-      write_text_file(dir / file, csv.str());
-      ResponseMetrics ma = response_metrics(t, a), mb = response_metrics(t, b);
-      ResponseMetrics m = ma.amplitude >= mb.amplitude ? ma : mb;
-      m.signal = ma.amplitude >= mb.amplitude ? "alpha" : "beta";
-      char line[200];
-      std::snprintf(line, sizeof line, "  %-21s %-8s %-7s %15.3f  %12s  %15.3f  %8.3f\n", cs.name,
-                    damping ? "on" : "off", m.signal.c_str(), rad_to_deg(m.amplitude),
-                    std::isnan(m.settling_time)
-                        ? "> 20"
-                        : format_number(std::round(m.settling_time * 100) / 100).c_str(),
-                    m.damped_frequency, m.damped_frequency / (2 * kPi));
-      out << line;
-      summary << cs.name << ',' << (damping ? "on" : "off") << ',' << m.signal << ','
-              << format_number(rad_to_deg(m.amplitude)) << ',' << format_number(m.settling_time)
-              << ',' << format_number(m.damped_frequency) << ','
-              << format_number(m.damped_frequency / (2 * kPi)) << '\n';
+      const ResponseMetrics ma = response_metrics(t, a), mb = response_metrics(t, b);
+      run.metrics = ma.amplitude >= mb.amplitude ? ma : mb;
+      run.metrics.signal = ma.amplitude >= mb.amplitude ? "alpha" : "beta";
+      study.runs.push_back(std::move(run));
     }
   }
-  write_text_file(dir / "response_summary.csv", summary.str());
-  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  if (gnuplot_available()) {
-    std::ostringstream gp;
-    gp << "# Aerodynamic response plots written by caliber; rerun with: gnuplot response.gp\n"
-          "set datafile separator ','\nset terminal pngcairo size 1400,1000 font ',9' "
-          "noenhanced\nset grid\n";
-    for (const Case& cs : cases) {
-      gp << "set output '" << cs.name << ".png'\nset multiplot layout 4,2 title '" << cs.name
-         << ": damping on (solid) and off (dashed)'\n";
-      const char* labels[] = {"alpha [deg]", "beta [deg]", "theta [deg]", "psi [deg]",
-                              "phi [deg]",   "p [deg/s]",  "q [deg/s]",   "r [deg/s]"};
-      for (int k = 0; k < 8; ++k) {
-        gp << "set ylabel '" << labels[k] << "'\nset xlabel 'time [s]'\nplot '" << cs.name
-           << "_damped.csv' skip 1 using 1:" << k + 2 << " with lines lw 1.5 notitle, '" << cs.name
-           << "_undamped.csv' skip 1 using 1:" << k + 2 << " with lines dt 2 notitle\n";
-      }
-      gp << "unset multiplot\n";
-    }
-    write_text_file(dir / "response.gp", gp.str());
-    run_gnuplot(dir / "response.gp");
+  return study;
+}
+
+std::string format_response_text(const ResponseStudy& s) {
+  std::ostringstream out;
+  out << "caliber response: " << s.design << ", free flight at 100 m/s, no gravity, " << s.altitude
+      << " m, mass " << s.mass << " kg, CG " << s.cg << " m, Iy " << s.pitch_inertia
+      << " kg m^2, 20 s\n"
+      << "  case                  damping  signal  amplitude [deg]  settling [s]  omega_d [rad/s]  "
+         "f_d [Hz]\n";
+  for (const ResponseRun& r : s.runs) {
+    const ResponseMetrics& m = r.metrics;
+    char line[200];
+    std::snprintf(line, sizeof line, "  %-21s %-8s %-7s %15.3f  %12s  %15.3f  %8.3f\n",
+                  r.case_name.c_str(), r.damping ? "on" : "off", m.signal.c_str(),
+                  rad_to_deg(m.amplitude),
+                  std::isnan(m.settling_time)
+                      ? "> 20"
+                      : format_number(std::round(m.settling_time * 100) / 100).c_str(),
+                  m.damped_frequency, m.damped_frequency / (2 * kPi));
+    out << line;
   }
-  out << "wrote " << dir.string() << "/response_summary.csv, one CSV per run"
-      << (gnuplot_available() ? " and a PNG per case" : "") << "\n";
   return out.str();
+}
+
+std::string response_run_csv(const ResponseRun& r) {
+  CsvWriter csv;
+  csv.header({"time_s", "alpha_deg", "beta_deg", "theta_deg", "psi_deg", "phi_deg", "p_degps",
+              "q_degps", "r_degps"});
+  for (const auto& s : r.trajectory) {
+    csv.numbers({s.time, rad_to_deg(s.alpha), rad_to_deg(s.beta), rad_to_deg(s.theta),
+                 rad_to_deg(s.psi), rad_to_deg(s.phi), rad_to_deg(s.rates.x()),
+                 rad_to_deg(s.rates.y()), rad_to_deg(s.rates.z())})
+        .end_row();
+  }
+  return csv.take();
+}
+
+std::string response_summary_csv(const ResponseStudy& s) {
+  CsvWriter csv;
+  csv.header({"case", "damping", "signal", "amplitude_deg", "settling_time_s",
+              "damped_frequency_radps", "damped_frequency_hz"});
+  for (const ResponseRun& r : s.runs) {
+    const ResponseMetrics& m = r.metrics;
+    csv.text(r.case_name)
+        .text(r.damping ? "on" : "off")
+        .text(m.signal)
+        .numbers({rad_to_deg(m.amplitude), m.settling_time, m.damped_frequency,
+                  m.damped_frequency / (2 * kPi)})
+        .end_row();
+  }
+  return csv.take();
+}
+
+std::string response_gnuplot_script(const ResponseStudy& s) {
+  std::ostringstream gp;
+  gp << "# Aerodynamic response plots written by caliber; rerun with: gnuplot response.gp\n"
+        "set datafile separator ','\nset terminal pngcairo size 1400,1000 font ',9' "
+        "noenhanced\nset grid\n";
+  const char* labels[] = {"alpha [deg]", "beta [deg]", "theta [deg]", "psi [deg]",
+                          "phi [deg]",   "p [deg/s]",  "q [deg/s]",   "r [deg/s]"};
+  for (const std::string& name : s.cases) {
+    gp << "set output " << gnuplot_string(name + ".png") << "\nset multiplot layout 4,2 title "
+       << gnuplot_string(name + ": damping on (solid) and off (dashed)") << "\n";
+    for (int k = 0; k < 8; ++k) {
+      gp << "set ylabel '" << labels[k] << "'\nset xlabel 'time [s]'\nplot "
+         << gnuplot_string(name + "_damped.csv") << " skip 1 using 1:" << k + 2
+         << " with lines lw 1.5 notitle, " << gnuplot_string(name + "_undamped.csv")
+         << " skip 1 using 1:" << k + 2 << " with lines dt 2 notitle\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  return gp.str();
+}
+
+std::string run_response_study(const Config& c, const std::filesystem::path& dir) {
+  make_output_dir(dir);
+  const ResponseStudy study = compute_response_study(c);
+  for (const ResponseRun& r : study.runs) write_text_file(dir / r.file(), response_run_csv(r));
+  write_text_file(dir / "response_summary.csv", response_summary_csv(study));
+  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
+  bool plotted = false;
+  if (gnuplot_available()) {
+    write_text_file(dir / "response.gp", response_gnuplot_script(study));
+    plotted = run_gnuplot(dir / "response.gp");
+  }
+  return format_response_text(study) + "wrote " + dir.string() +
+         "/response_summary.csv, one CSV per run" + (plotted ? " and a PNG per case" : "") + "\n";
 }
 
 }  // namespace caliber

@@ -1,12 +1,13 @@
 #include "studies/sweep.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
+#include "lib/io/csv.hpp"
 #include "sim/flight2d.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 namespace {
@@ -16,18 +17,16 @@ struct NumberWithUnit {
   std::string unit;
 };
 
+// "80 deg", "80deg", "0.3": the longest leading part that is a number (read by the one number
+// parser), the rest the unit, which the configuration checks when the value is set.
 NumberWithUnit split_number(const std::string& text, const std::string& what) {
-  std::string_view s = text;
-  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || !std::isfinite(value)) {
-    throw InputError(what + ": expected a number with an optional unit, got '" + text + "'");
+  const std::string_view s = trim_blanks(text);
+  for (std::size_t n = s.size(); n > 0; --n) {
+    if (const auto v = try_parse_number(s.substr(0, n))) {
+      return {*v, std::string(trim_blanks(s.substr(n)))};
+    }
   }
-  std::string unit(end, s.data() + s.size());
-  while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
-  while (!unit.empty() && unit.back() == ' ') unit.pop_back();
-  return {value, unit};
+  throw InputError(what + ": expected a number with an optional unit, got '" + text + "'");
 }
 
 std::string column_name(const SweepResult& s) {
@@ -68,57 +67,75 @@ SweepResult run_sweep(const ConfigSource& source, const std::vector<Override>& o
   return sweep;
 }
 
+std::string format_sweep_text(const SweepResult& sweep, const SweepSpec& spec,
+                              const std::string& design) {
+  std::ostringstream out;
+  out << "caliber sweep: " << design << ", " << spec.path << " from " << spec.from << " to "
+      << spec.to << " in " << spec.steps << " values (2DOF)\n";
+  out << "  " << spec.path << (sweep.unit.empty() ? "" : " [" + sweep.unit + "]")
+      << "   apogee [m]   max speed [m/s]   max Mach   rail exit [m/s]\n";
+  for (const SweepPoint& p : sweep.points) {
+    if (!p.error.empty()) {
+      out << "  " << format_number(p.value) << "   failed: " << p.error << "\n";
+      continue;
+    }
+    out << "  " << format_fixed("%-12.6g", p.value) << format_fixed(" %12.1f", p.result.apogee)
+        << format_fixed(" %17.2f", p.result.max_speed) << format_fixed(" %10.3f", p.result.max_mach)
+        << format_fixed(" %17.2f", p.result.rail_exit_speed) << "\n";
+  }
+  return out.str();
+}
+
+std::string sweep_csv(const SweepResult& sweep) {
+  CsvWriter csv;
+  csv.header({column_name(sweep), "apogee_m", "max_speed_mps", "max_mach", "rail_exit_speed_mps",
+              "apogee_time_s", "max_acceleration_mps2", "apogee_speed_mps", "status"});
+  for (const SweepPoint& p : sweep.points) {
+    const FlightResult& r = p.result;
+    csv.number(p.value);
+    if (p.error.empty()) {
+      csv.numbers({r.apogee, r.max_speed, r.max_mach, r.rail_exit_speed, r.apogee_time,
+                   r.max_acceleration, r.apogee_speed})
+          .text("ok");
+    } else {
+      for (int k = 0; k < 7; ++k) csv.empty();
+      csv.quoted("failed: " + p.error);
+    }
+    csv.end_row();
+  }
+  return csv.take();
+}
+
+std::string sweep_gnuplot_script(const SweepResult& sweep) {
+  const std::string label = sweep.path + (sweep.unit.empty() ? "" : " [" + sweep.unit + "]");
+  std::ostringstream gp;
+  gp << "# Sensitivity sweep written by caliber; edit and rerun with: gnuplot sweep.gp\n"
+        "set terminal pngcairo size 1200,900 font ',10'\n"
+        "set output 'sweep.png'\n"
+        "set datafile separator ','\n"
+        "set key off\nset grid\n"
+        "set multiplot layout 2,2 title "
+     << gnuplot_string("caliber sweep of " + sweep.path) << "\nset xlabel " << gnuplot_string(label)
+     << "\n"
+        "set ylabel 'apogee above site [m]'\nplot 'sweep.csv' every ::1 using 1:2 with "
+        "linespoints pt 7\n"
+        "set ylabel 'max speed [m/s]'\nplot 'sweep.csv' every ::1 using 1:3 with linespoints pt "
+        "7\n"
+        "set ylabel 'max Mach'\nplot 'sweep.csv' every ::1 using 1:4 with linespoints pt 7\n"
+        "set ylabel 'rail-exit speed [m/s]'\nplot 'sweep.csv' every ::1 using 1:5 with "
+        "linespoints pt 7\n"
+        "unset multiplot\n";
+  return gp.str();
+}
+
 std::vector<std::filesystem::path> write_sweep(const SweepResult& sweep,
                                                const std::filesystem::path& dir) {
   make_output_dir(dir);
-  const std::string x = column_name(sweep);
-  std::ostringstream csv;
-  csv << x
-      << ",apogee_m,max_speed_mps,max_mach,rail_exit_speed_mps,apogee_time_s,"
-         "max_acceleration_mps2,apogee_speed_mps,status\n";
-  for (const SweepPoint& p : sweep.points) {
-    const FlightResult& r = p.result;
-    csv << format_number(p.value);
-    if (p.error.empty()) {
-      for (double v : {r.apogee, r.max_speed, r.max_mach, r.rail_exit_speed, r.apogee_time,
-                       r.max_acceleration, r.apogee_speed}) {
-        csv << ',' << format_number(v);
-      }
-      csv << ",ok\n";
-    } else {
-      std::string reason = p.error;
-      for (char& c : reason) {
-        if (c == '"') c = '\'';
-      }
-      csv << ",,,,,,,,\"failed: " << reason << "\"\n";
-    }
-  }
   std::vector<std::filesystem::path> written{dir / "sweep.csv"};
-  write_text_file(written.back(), csv.str());
+  write_text_file(written.back(), sweep_csv(sweep));
   if (gnuplot_available()) {
-    const std::string label = sweep.path + (sweep.unit.empty() ? "" : " [" + sweep.unit + "]");
-    std::ostringstream gp;
-    gp << "# Sensitivity sweep written by caliber; edit and rerun with: gnuplot sweep.gp\n"
-          "set terminal pngcairo size 1200,900 font ',10'\n"
-          "set output 'sweep.png'\n"
-          "set datafile separator ','\n"
-          "set key off\nset grid\n"
-          "set multiplot layout 2,2 title 'caliber sweep of "
-       << sweep.path
-       << "'\n"
-          "set xlabel '"
-       << label
-       << "'\n"
-          "set ylabel 'apogee above site [m]'\nplot 'sweep.csv' every ::1 using 1:2 with "
-          "linespoints pt 7\n"
-          "set ylabel 'max speed [m/s]'\nplot 'sweep.csv' every ::1 using 1:3 with linespoints pt "
-          "7\n"
-          "set ylabel 'max Mach'\nplot 'sweep.csv' every ::1 using 1:4 with linespoints pt 7\n"
-          "set ylabel 'rail-exit speed [m/s]'\nplot 'sweep.csv' every ::1 using 1:5 with "
-          "linespoints pt 7\n"
-          "unset multiplot\n";
     written.push_back(dir / "sweep.gp");
-    write_text_file(written.back(), gp.str());
+    write_text_file(written.back(), sweep_gnuplot_script(sweep));
     if (run_gnuplot(written.back())) written.push_back(dir / "sweep.png");
   }
   return written;

@@ -34,8 +34,16 @@ struct SweepResult {
 SweepResult run_sweep(const ConfigSource& source, const std::vector<Override>& overrides,
                       const SweepSpec& spec);
 
+/// The printed table: one line per value, failed flights with their reason.
+std::string format_sweep_text(const SweepResult& sweep, const SweepSpec& spec,
+                              const std::string& design);
+/// sweep.csv: the swept value (unit in the header), the outputs and a status column.
+std::string sweep_csv(const SweepResult& sweep);
+/// sweep.gp: four panels over the swept value, from sweep.csv.
+std::string sweep_gnuplot_script(const SweepResult& sweep);
+
 /// Writes sweep.csv, and sweep.gp + sweep.png when gnuplot is installed, into `dir`.
-/// Returns the files written.
+/// Returns the files written (sweep.png only when gnuplot made it).
 std::vector<std::filesystem::path> write_sweep(const SweepResult& sweep,
                                                const std::filesystem::path& dir);
 

@@ -13,10 +13,11 @@ add_executable(caliber_tests
   test_monte_carlo.cpp
   test_motor.cpp
   test_optimize.cpp
+  test_outputs.cpp
   test_report.cpp
   test_schema.cpp
   test_units.cpp)
-target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2)
+target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2 nlohmann_json::nlohmann_json)
 # Test data live in the repository: examples/motors holds real RASP curves (ThrustCurve.org
 # data as shipped in OpenRocket's database) and one malformed file.
 target_compile_definitions(caliber_tests PRIVATE CALIBER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

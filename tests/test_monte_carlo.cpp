@@ -6,7 +6,6 @@
 #include <numeric>
 
 #include "lib/io/config.hpp"
-#include "lib/io/uncertainty.hpp"
 #include "lib/core/units.hpp"
 #include "sim/monte_carlo.hpp"
 #include "studies/mc_study.hpp"

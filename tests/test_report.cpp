@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include "lib/io/config.hpp"
-#include "lib/io/uncertainty.hpp"
 #include "studies/design_report.hpp"
 
 using namespace caliber;

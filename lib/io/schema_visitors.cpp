@@ -679,8 +679,11 @@ class SchemaFinder final : public ConfigVisitor {
   void word(const FieldInfo& f, int&, const std::vector<WordInfo>&, std::optional<int>) override {
     all_paths.push_back({path(f), active_ == 0});
   }
-  void quantity_or_word(const FieldInfo& f, double&, int&, const std::vector<WordInfo>&,
+  void quantity_or_word(const FieldInfo& f, double& value, int& word_index,
+                        const std::vector<WordInfo>&,
                         std::optional<std::pair<double, int>>) override {
+    // Its number is in use while it holds one (not a word such as 'build-up' or 'aft').
+    fields.push_back({path(f), f, &value, nullptr, active_ == 0 && word_index < 0});
     all_paths.push_back({path(f), active_ == 0});
   }
   void section(const FieldInfo& f, Presence presence, bool& present,
