@@ -130,7 +130,14 @@ if(MPIRUN AND NOT has_mpi EQUAL -1)
 endif()
 
 # The main job, with a small Monte Carlo.
-expect_run(0 "wrote" design --set monte_carlo.samples=64 --threads 2 --out job)
+expect_run(0 "wrote" design --set monte_carlo.samples=64 --set monte_carlo.seed=9 --threads 2 --out job)
+# The job's Monte Carlo honours monte_carlo.samples and monte_carlo.seed (issue 10, defect 3).
+file(READ "${WORK_DIR}/job/mc/summary.json" job_json)
+string(JSON job_samples GET "${job_json}" samples)
+string(JSON job_seed GET "${job_json}" seed)
+if(NOT job_samples EQUAL 64 OR NOT job_seed EQUAL 9)
+  message(FATAL_ERROR "caliber design ran ${job_samples} samples with seed ${job_seed}, not 64 and 9")
+endif()
 foreach(f report.html report.md design.yaml config.resolved.yaml profile.svg mc/samples.csv derive/requirement_map.csv)
   if(NOT EXISTS "${WORK_DIR}/job/${f}")
     message(FATAL_ERROR "caliber design did not write ${f}")
@@ -141,3 +148,71 @@ string(FIND "${html}" "src=\"http" external)
 if(NOT external EQUAL -1)
   message(FATAL_ERROR "report.html refers to an external resource; it must open offline")
 endif()
+
+# Outputs that cannot be written (issue 13): exit 1 and the file named, never a claim.
+function(expect_stdout_full)
+  execute_process(COMMAND ${CALIBER} ${ARGN} WORKING_DIRECTORY "${WORK_DIR}"
+                  OUTPUT_FILE /dev/full RESULT_VARIABLE code ERROR_VARIABLE err)
+  if(NOT code EQUAL 1)
+    message(FATAL_ERROR "caliber ${ARGN} > /dev/full: exit ${code}, expected 1\n${err}")
+  endif()
+  string(FIND "${err}" "standard output: cannot write: No space left on device" found)
+  if(found EQUAL -1)
+    message(FATAL_ERROR "caliber ${ARGN} > /dev/full does not name the standard output: ${err}")
+  endif()
+endfunction()
+expect_stdout_full(sim)
+expect_stdout_full(sim --json)
+expect_stdout_full(--help)
+expect_stdout_full(config-reference)
+expect_stdout_full(sim --out full_out)
+# A file-size limit (ulimit -f: 2 blocks of 512 bytes in POSIX sh) is smaller than every file
+# `caliber sim --out` writes: the first one fails, is named, and is not left half written.
+find_program(SH sh)
+if(SH)
+  execute_process(COMMAND ${SH} -c "ulimit -f 2 && exec \"$0\" \"$@\"" ${CALIBER} sim --out limited
+                  WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  if(NOT code EQUAL 1)
+    message(FATAL_ERROR "caliber sim under a file-size limit: exit ${code}, expected 1\n${out}\n${err}")
+  endif()
+  string(FIND "${err}" "limited/config.resolved.yaml: cannot write: File too large" found)
+  string(FIND "${out}" "wrote" claimed)
+  if(found EQUAL -1 OR NOT claimed EQUAL -1 OR EXISTS "${WORK_DIR}/limited/config.resolved.yaml")
+    message(FATAL_ERROR "caliber sim under a file-size limit: ${out}\n${err}")
+  endif()
+endif()
+
+# An --out with a quote and a semicolon runs no command (issue 10, defect 10; issue 13).
+# (Semicolons escaped for CMake's argument lists; the program receives q';touch INJECTED;'.)
+set(hostile "q';touch INJECTED;'")
+expect_run(0 "wrote" sweep --param aerodynamics.cd --from 0.2 --to 0.3 --steps 2
+           --out "q'\;touch INJECTED\;'")
+if(EXISTS "${WORK_DIR}/INJECTED" OR EXISTS "${WORK_DIR}/${hostile}/INJECTED")
+  message(FATAL_ERROR "an --out directory name ran a shell command")
+endif()
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT AND NOT EXISTS "${WORK_DIR}/${hostile}/sweep.png")
+  message(FATAL_ERROR "gnuplot did not plot into ${hostile}")
+endif()
+
+# A study name with quotes and a backslash survives in summary.json (issue 10, defect 9).
+file(WRITE "${WORK_DIR}/quoted_study.yaml"
+     "monte_carlo:\n  name: 'the \"quoted\" \\\\ study'\n  model: 2dof\n  parameters:\n    wind.speed: {distribution: normal, mean: 0 m/s, sd: 2 m/s}\n")
+expect_run(0 "study the \"quoted\"" mc --study quoted_study.yaml -n 10 --out mc_quoted)
+file(READ "${WORK_DIR}/mc_quoted/summary.json" quoted_json)
+string(JSON quoted_name GET "${quoted_json}" study)
+if(NOT quoted_name STREQUAL "the \"quoted\" \\\\ study")
+  message(FATAL_ERROR "summary.json's study name is '${quoted_name}'")
+endif()
+
+# A malformed number in samples.csv on --resume: exit 2 with file, line and column (defect 7).
+file(STRINGS "${WORK_DIR}/mc_full/samples.csv" mc_lines LIMIT_COUNT 3)
+list(GET mc_lines 0 mc_header)
+list(GET mc_lines 1 mc_row1)
+list(GET mc_lines 2 mc_row2)
+string(REGEX REPLACE "^([0-9]+,[a-z]+,\"[^\"]*\",)[^,]*" "\\1abc" mc_bad "${mc_row2}")
+file(MAKE_DIRECTORY "${WORK_DIR}/mc_bad")
+file(WRITE "${WORK_DIR}/mc_bad/samples.csv" "${mc_header}\n${mc_row1}\n${mc_bad}\n")
+expect_run(2 "samples.csv:3:" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
+expect_run(2 "expected a number (wind.speed_m_s), got 'abc'" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)

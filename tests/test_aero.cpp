@@ -2,14 +2,19 @@
 // Barrowman numbers (shared data, aero/openrocket-classical.md, from OpenRocket's own unit
 // tests), slender-body limits, NACA Report 1307 interference factors, a textbook flat-plate
 // friction coefficient, and symmetry properties of the 17 tables.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "lib/aero/aero_model.hpp"
 #include "lib/aero/geometry.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/config.hpp"
+#include "lib/io/csv.hpp"
 #include "sim/flight2d.hpp"
+#include "studies/aero_study.hpp"
 
 using namespace caliber;
 
@@ -339,4 +344,36 @@ TEST_CASE("Ellipsoid nose pressure drag matches OpenRocket's subsonic fill-in",
   }
   // Property: the drag rises monotonically toward Mach 0.9.
   CHECK(nose_pressure_drag(g, 0.9) > nose_pressure_drag(g, 0.6));
+}
+
+TEST_CASE("aero_summary.csv has one row of 14 fields per Mach number, the model's values",
+          "[aero][outputs]") {
+  // Issue 10, defect 4: every data row was split 9 + 5 (a row ended at any value equal to the
+  // last one, here CN_q = CY_r by the rocket's symmetry).
+  const Config c = load_example_config();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("caliber-test-aero-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  run_aero_study(c, "", dir);
+  const std::vector<CsvRecord> rows = read_csv_file(dir / "aero_summary.csv");
+  REQUIRE(rows.size() == 1 + c.aero.grid.mach.size());
+  CHECK(rows[0].fields.size() == 14);
+  CHECK(rows[0].fields[13].text == "cln_r");
+  const SemiEmpiricalAero aero = aero_model(c);
+  for (std::size_t i = 0; i < c.aero.grid.mach.size(); ++i) {
+    const CsvRecord& r = rows[i + 1];
+    REQUIRE(r.fields.size() == 14);
+    const double mach = c.aero.grid.mach[i];
+    const DampingDerivatives d = aero.damping(mach, c.aero.moment_reference);
+    // Written in the shortest exact form: read back, the very numbers of the model.
+    CHECK(csv_number(r.fields[0]) == mach);
+    CHECK(csv_number(r.fields[1]) == aero.cn_alpha(mach));
+    CHECK(csv_number(r.fields[2]) == aero.x_cp(0.0, mach));
+    CHECK(csv_number(r.fields[3]) == (aero.x_cp(0.0, mach) - c.rocket.cg_loaded) / c.rocket.diameter);
+    CHECK(csv_number(r.fields[5]) == aero.drag(mach, false).total);
+    CHECK(csv_number(r.fields[7]) == d.cn_q);
+    CHECK(csv_number(r.fields[12]) == d.cy_r);
+    CHECK(csv_number(r.fields[13]) == d.cln_r);
+  }
+  std::filesystem::remove_all(dir);
 }

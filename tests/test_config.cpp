@@ -5,6 +5,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/environment/rail.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/example_config.hpp"
 
@@ -119,6 +120,27 @@ TEST_CASE("Physically impossible designs are reported in words", "[config]") {
   const std::string mass = error_of(example_with("empty: 21.9 kg", "empty: -2 kg"));
   CHECK_THAT(mass, Catch::Contains("rocket.mass.empty") && Catch::Contains("in (0, 100000] kg") &&
                        Catch::Contains("got '-2 kg'"));
+}
+
+TEST_CASE("The configuration's lift-off check counts the rail friction, as the flights do",
+          "[config][liftoff]") {
+  // Issue 10, defect 8. 230 N at a 4.6 s burn and Isp 112 s: 0.963 kg of propellant, 22.863 kg
+  // at lift-off. Above its weight along the 83 deg rail (222.5 N), below weight plus friction
+  // with mu = 0.5 (236.2 N): the flight cannot leave the rail, so the design file is refused.
+  const std::string e = error_of(example_with("thrust: 1706 N", "thrust: 230 N"));
+  CHECK_THAT(e, Catch::Contains("motor: the motor's peak thrust (230.0 N) does not exceed") &&
+                    Catch::Contains("(236.2 N for 22.863 kg at lift-off, friction coefficient 0.5)") &&
+                    Catch::Contains("cannot leave the rail"));
+  // Without friction the same motor lifts the rocket.
+  CHECK_NOTHROW(load_text(example_with("thrust: 1706 N", "thrust: 230 N"), {{"rail.friction", "0"}}));
+  // The holding force against hand computations: m g (sin e + mu cos e), a block pushed up an
+  // inclined plane. Vertical: the weight alone; horizontal: the friction alone.
+  CHECK(rail_holding_force(10.0, 9.80665, deg_to_rad(90.0), 0.5) == Approx(98.0665));
+  CHECK(rail_holding_force(10.0, 9.81, 0.0, 0.3) == Approx(29.43));
+  CHECK(rail_holding_force(22.863267636902364, kStandardGravity, deg_to_rad(83.0), 0.5) ==
+        Approx(236.20310933486243).epsilon(1e-12));
+  CHECK_FALSE(liftoff_problem(236.3, 22.863267636902364, kStandardGravity, deg_to_rad(83.0), 0.5));
+  CHECK(liftoff_problem(236.2, 22.863267636902364, kStandardGravity, deg_to_rad(83.0), 0.5));
 }
 
 TEST_CASE("Command-line overrides (--set) change any value, with units, and is named in errors",

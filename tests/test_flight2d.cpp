@@ -191,3 +191,27 @@ TEST_CASE("Impossible flights are reported in words", "[flight2d]") {
   o.integrator.max_time = 5.0;
   CHECK_THROWS_WITH(fly_2dof(v, o), Catch::Contains("apogee was not reached within"));
 }
+
+TEST_CASE("The flight and the configuration refuse a marginal lift-off with the same words",
+          "[flight2d][liftoff]") {
+  // 230 N against 236.2 N of weight and friction along the rail (see test_config.cpp): the
+  // configuration refuses it with friction; loaded without friction and flown with it, the
+  // flight refuses it with the same sentence (one check, lib/environment/rail.hpp).
+  PointMassVehicle v = PointMassVehicle::from_config(
+      load_example_config({{"motor.thrust", "230 N"}, {"rail.friction", "0"}}));
+  v.launch.rail_friction = 0.5;
+  std::string flight;
+  try {
+    fly_2dof(v, rk4(0.01));
+  } catch (const SimulationError& e) {
+    flight = e.what();
+  }
+  std::string config;
+  try {
+    load_example_config({{"motor.thrust", "230 N"}});
+  } catch (const InputError& e) {
+    config = e.what();
+  }
+  REQUIRE_THAT(flight, Catch::StartsWith("the motor's peak thrust (230.0 N)"));
+  CHECK_THAT(config, Catch::Contains(flight));
+}

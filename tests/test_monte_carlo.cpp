@@ -1,18 +1,70 @@
 // Monte Carlo: reproducibility for any thread count, the random streams and distributions
 // against their analytic moments, the statistics against textbook references, and failed
 // samples recorded with their reasons.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
+#include <sstream>
 
-#include "lib/io/config.hpp"
+#include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/environment/rail.hpp"
+#include "lib/io/config.hpp"
 #include "sim/monte_carlo.hpp"
 #include "studies/mc_study.hpp"
 
 using namespace caliber;
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh, empty folder for one test.
+fs::path scratch_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("caliber-test-mc-" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Distribution nominal_normal(double sd) {
+  Distribution d{DistributionKind::normal, 0.0, sd, 0.0, 0.0};
+  d.mean_is_nominal = true;
+  return d;
+}
+
+// Constant thrust between 1500 and 1900 N (the example flies 1706 N): every sample flies.
+MonteCarloConfig thrust_study(int samples, FlightModel model) {
+  MonteCarloConfig mc;
+  mc.samples = samples;
+  mc.model = model;
+  mc.parameters.push_back({"motor.thrust",
+                           {DistributionKind::uniform, 1500.0, 1900.0, 0.0, 0.0},
+                           Quantity::force,
+                           std::string(1, 'N')});
+  return mc;
+}
+
+McRunSettings quiet(int threads = 1) {
+  McRunSettings s;
+  s.threads = threads;
+  s.progress = false;
+  return s;
+}
 
 MonteCarloConfig everything(int samples) {
   const std::string file = std::string(CALIBER_SOURCE_DIR).append("/studies/mc_everything.yaml");
@@ -124,23 +176,199 @@ TEST_CASE("A failed sample is recorded with its reason and the run goes on", "[m
                            {DistributionKind::uniform, 100.0, 2000.0, 0.0, 0.0},
                            Quantity::force,
                            std::string(1, 'N')});
-  const MonteCarloRunner runner(load_example_config(), mc);
+  const Config design = load_example_config();
+  const MonteCarloRunner runner(design, mc);
   std::vector<std::size_t> idx(40);
   std::iota(idx.begin(), idx.end(), 0);
   const auto samples = runner.run(idx, 2, nullptr);
+  // The thrust alone varies and keeps the impulse, so the lift-off mass is the design's: a
+  // sample fails exactly when its thrust does not exceed m g (sin e + mu cos e) along the rail.
+  const double holding =
+      rail_holding_force(design.rocket.empty_mass + design.motor.propellant_mass(),
+                         design.site.gravity, design.rail.elevation, design.rail.friction);
+  CHECK(holding == Approx(29.045 * 9.80665 * 1.05348).epsilon(1e-3));  // 300.1 N, by hand
   int failed = 0, ok = 0;
   for (const McSample& s : samples) {
+    INFO("sample " << s.index << ", thrust " << s.inputs[0] << " N: " << s.reason);
+    CHECK(s.ok == (s.inputs[0] > holding));
     if (s.ok) {
       ++ok;
+      CHECK(s.reason.empty());
     } else {
       ++failed;
-      CHECK_THAT(s.reason, Catch::Contains("cannot leave the rail"));
-      CHECK(s.inputs[0] <
-            29.1 * 9.80665 * (std::sin(deg_to_rad(83)) + 0.5 * std::cos(deg_to_rad(83))));
+      CHECK_THAT(s.reason, Catch::Contains("cannot leave the rail") && Catch::EndsWith("(t = 0 s)"));
+      for (double x : s.outputs) CHECK(std::isnan(x));
     }
   }
+  // U(100, 2000) N: P(thrust <= 300.1 N) = 10.5 %, so 40 samples hold both kinds.
   CHECK(failed > 0);
-  CHECK(ok > 0);
+  CHECK(ok > failed);
+}
+
+TEST_CASE("A 6DOF sample flies its sampled C_D: it is the design flown with that C_D",
+          "[mc][aero]") {
+  // Issue 10, defect 1: the 6DOF's tables carried the nominal C_D whatever was sampled.
+  MonteCarloConfig mc;
+  mc.samples = 4;
+  mc.model = FlightModel::rigid_body_6dof;
+  mc.parameters.push_back(
+      {"aerodynamics.cd", nominal_normal(0.03), Quantity::dimensionless, std::string()});
+  const Config design = load_example_config();
+  const MonteCarloRunner runner(design, mc);
+  const double nominal =
+      fly_6dof(RigidBodyVehicle::from_config(design), runner.options_6dof()).result.flight.apogee;
+  double largest_change = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const McSample s = runner.run_sample(i);
+    REQUIRE(s.ok);
+    const Config with_cd = load_example_config({{"aerodynamics.cd", format_number(s.inputs[0])}});
+    const double apogee =
+        fly_6dof(RigidBodyVehicle::from_config(with_cd), runner.options_6dof()).result.flight.apogee;
+    // The sample's C_A is C_D,design x (C_D / C_D,design), the reference's C_D itself: they
+    // differ by a rounding of C_A, which moves the apogee by far less than a micrometre.
+    CHECK(s.outputs[kApogee] == Approx(apogee).margin(1e-6));
+    largest_change = std::max(largest_change, std::abs(s.outputs[kApogee] - nominal));
+  }
+  // sd 0.03 on C_D 0.3: tens of metres (the check above would pass for the nominal flight).
+  CHECK(largest_change > 10.0);
+}
+
+TEST_CASE("A 2DOF sample flies the aerodynamic error's C_X: the design with C_D (1 + e_X)",
+          "[mc][aero]") {
+  // Issue 10, defect 2: the point mass ignored the aerodynamic error. Of the six factors only
+  // C_X's has a meaning for it (drag along the velocity).
+  MonteCarloConfig mc;
+  mc.samples = 6;
+  mc.model = FlightModel::point_mass_2dof;
+  mc.aero_error = Distribution{DistributionKind::uniform, -0.3, 0.3, 0.0, 0.0};
+  const Config design = load_example_config();
+  const MonteCarloRunner runner(design, mc);
+  REQUIRE(runner.input_names().front() == "aero_error.C_X");
+  const double nominal = fly_2dof(PointMassVehicle::from_config(design), runner.options_2dof())
+                             .result.apogee;
+  double largest_change = 0.0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const McSample s = runner.run_sample(i);
+    REQUIRE(s.ok);
+    const double cd = design.aero.cd * (1.0 + s.inputs[0]);
+    const Config with_cd = load_example_config({{"aerodynamics.cd", format_number(cd)}});
+    const double apogee =
+        fly_2dof(PointMassVehicle::from_config(with_cd), runner.options_2dof()).result.apogee;
+    CHECK(s.outputs[kApogee] == Approx(apogee).margin(1e-6));  // a rounding of C_D apart
+    largest_change = std::max(largest_change, std::abs(s.outputs[kApogee] - nominal));
+  }
+  CHECK(largest_change > 50.0);  // e_X in [-0.3, 0.3]: hundreds of metres
+}
+
+TEST_CASE("A study varies only what the design has as a number to vary", "[mc][config]") {
+  MonteCarloConfig mc;
+  mc.model = FlightModel::point_mass_2dof;
+  mc.parameters.push_back(
+      {"aerodynamics.cd", nominal_normal(0.03), Quantity::dimensionless, std::string()});
+  CHECK_THROWS_WITH(MonteCarloRunner(load_example_config({{"aerodynamics.cd", "build-up"}}), mc),
+                    "monte_carlo.parameters.aerodynamics.cd: the design's drag is caliber's "
+                    "build-up, not a constant C_D to vary; vary the aerodynamic error's C_X "
+                    "(aero_error) instead");
+  mc.parameters.front().path = "rocket.diameter";
+  CHECK_THROWS_WITH(MonteCarloRunner(load_example_config(), mc),
+                    Catch::Contains("rocket.diameter: cannot be varied"));
+  mc.parameters.front().path = "rocket.no_such_key";
+  CHECK_THROWS_WITH(MonteCarloRunner(load_example_config(), mc),
+                    Catch::Contains("rocket.no_such_key: not a number of the design file"));
+}
+
+TEST_CASE("A malformed samples.csv on --resume is reported with file, line and column",
+          "[mc][resume]") {
+  // Issue 10, defect 7: 'caliber: stod', exit 1, no file or line (and "1.5x" read as 1.5).
+  const fs::path dir = scratch_dir("resume");
+  const Config design = load_example_config();
+  MonteCarloConfig mc = thrust_study(3, FlightModel::point_mass_2dof);
+  run_monte_carlo(design, mc, quiet(), dir);
+  const fs::path file = dir / "samples.csv";
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(read_text(file));
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  REQUIRE(lines.size() == 4);
+  REQUIRE(lines[0].rfind("index,status,reason,motor.thrust_N,apogee_m,", 0) == 0);
+  // Line 3: the thrust (4th field, after "i,ok,\"\",") made malformed.
+  const std::size_t at = lines[2].find(",\"\",") + 4;
+  const std::string column = std::to_string(at + 1);
+  const std::string good = lines[2];
+  mc.samples = 5;
+  McRunSettings resume = quiet();
+  resume.resume = true;
+  for (const std::string bad : {"1.5x", "abc", ""}) {
+    std::string line = good;
+    line.replace(at, line.find(',', at) - at, bad);
+    std::ofstream(file, std::ios::binary) << lines[0] << "\n" << lines[1] << "\n" << line << "\n";
+    CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
+                      file.string() + ":3:" + column +
+                          ": expected a number (motor.thrust_N), got '" + bad + "'");
+  }
+  // A row that lost fields in the middle of the file (not the cut last line).
+  std::ofstream(file, std::ios::binary) << lines[0] << "\n"
+                                        << "1,ok,\"\",1600\n"
+                                        << lines[3] << "\n";
+  CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
+                    Catch::StartsWith(file.string() + ":2: expected 17 fields (the columns of the "
+                                                      "header), got 4"));
+  // A status that is neither ok nor failed.
+  std::string unknown = good;
+  unknown.replace(unknown.find(",ok,"), 4, ",fine,");
+  std::ofstream(file, std::ios::binary) << lines[0] << "\n" << unknown << "\n";
+  CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
+                    Catch::Contains(":2:") && Catch::Contains("expected ok or failed, got 'fine'"));
+}
+
+TEST_CASE("A resumed run ends with the numbers of an uninterrupted one", "[mc][resume]") {
+  const Config design = load_example_config();
+  const MonteCarloConfig mc = thrust_study(8, FlightModel::point_mass_2dof);
+  const fs::path full = scratch_dir("full"), cut = scratch_dir("cut");
+  run_monte_carlo(design, mc, quiet(2), full);
+  // Keep the header and 4 rows, then half a row as an interruption leaves it.
+  std::istringstream in(read_text(full / "samples.csv"));
+  std::string kept, l;
+  for (int i = 0; i < 5 && std::getline(in, l); ++i) kept += l + "\n";
+  std::getline(in, l);
+  std::ofstream(cut / "samples.csv", std::ios::binary) << kept << l.substr(0, l.size() / 2);
+  McRunSettings resume = quiet();
+  resume.resume = true;
+  const std::string text = run_monte_carlo(design, mc, resume, cut);
+  CHECK_THAT(text, Catch::Contains("4 flown") && Catch::Contains("4 resumed from samples.csv"));
+  CHECK(read_text(cut / "summary.json") == read_text(full / "summary.json"));
+}
+
+TEST_CASE("summary.json keeps a study name with quotes and non-ASCII text, and the statistics",
+          "[mc][json]") {
+  // Issue 10, defect 9: a quote in the study name broke summary.json.
+  const fs::path dir = scratch_dir("json");
+  const Config design = load_example_config();
+  MonteCarloConfig mc = thrust_study(5, FlightModel::point_mass_2dof);
+  mc.name = "Überflug \"quoted\" \\ study";
+  run_monte_carlo(design, mc, quiet(), dir);
+  const nlohmann::json j = nlohmann::json::parse(read_text(dir / "summary.json"));
+  CHECK(j["study"] == mc.name);
+  CHECK(j["samples"] == 5);
+  CHECK(j["failed"] == 0);
+  // The mean and the extremes are those of the samples themselves (flown again alone).
+  const MonteCarloRunner runner(design, mc);
+  double sum = 0.0, low = INFINITY, high = -INFINITY;
+  for (std::size_t i = 0; i < 5; ++i) {
+    const double a = runner.run_sample(i).outputs[kApogee];
+    sum += a;
+    low = std::min(low, a);
+    high = std::max(high, a);
+  }
+  CHECK(j["outputs"]["apogee_m"]["mean"].get<double>() == Approx(sum / 5).epsilon(1e-15));
+  CHECK(j["outputs"]["apogee_m"]["min"].get<double>() == low);
+  CHECK(j["outputs"]["apogee_m"]["max"].get<double>() == high);
+  // 5 samples and one input: too few for the rank regression (n >= k + 3 holds, so it exists).
+  CHECK(j["sensitivity"]["apogee_m"].contains("motor.thrust"));
+  // The same name in the samples file's CSV and the text stays readable.
+  CHECK_THAT(format_mc_text(summarise_monte_carlo(design, mc, runner.input_names(), {})),
+             Catch::Contains("study " + mc.name));
 }
 
 TEST_CASE("Study files are strict like design files", "[mc][config]") {

@@ -1,11 +1,15 @@
 // The design problem and its solvers: gradients against central differences, agreement of
 // the NLopt and Ipopt back ends, a problem with a known answer (a bracketing root solve),
 // infeasibility reported in words, and exceptions carried out of the solvers' callbacks.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "lib/io/config.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/io/csv.hpp"
 #include "optimize/derive.hpp"
 #include "optimize/design_problem.hpp"
 #include "optimize/solvers.hpp"
@@ -134,4 +138,41 @@ TEST_CASE("Requirement derivation: the mass interval's edges put the apogee on t
       CHECK(map.grid[i * 4 + j].apogee < map.grid[i * 4 + j - 1].apogee);
     }
   }
+}
+
+TEST_CASE("derive reports the motor that was flown for each impulse", "[optimize][derive]") {
+  // Issue 10, defect 5: with `scaling: time` the thrust column was scaled with the impulse,
+  // though such a curve keeps its thrust and stretches its burn time.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("caliber-test-derive-" + std::to_string(getpid()));
+  const std::string eng =
+      std::string(CALIBER_SOURCE_DIR).append("/examples/motors/Cesaroni_7579M1520-P.eng");
+  struct Case {
+    std::vector<Override> set;
+    bool keeps_thrust;  // scaling time (else the burn time is kept: thrust = I / t_b)
+  };
+  const std::vector<Case> cases{
+      {{{"motor.file", eng}, {"motor.scaling", "time"}}, true},
+      {{{"motor.file", eng}, {"motor.scaling", "thrust"}}, false},
+      {{}, false},  // the example's constant thrust: 1706 N for 4.6 s
+  };
+  for (const Case& k : cases) {
+    const Config c = load_example_config(k.set);
+    std::filesystem::remove_all(dir);
+    run_derive_study(c, 3, 2, dir);
+    const std::vector<CsvRecord> rows = read_csv_file(dir / "mass_intervals.csv");
+    REQUIRE(rows.size() == 4);
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double impulse = csv_number(rows[i].fields[0]);
+      const double thrust = csv_number(rows[i].fields[1]);
+      const double propellant = csv_number(rows[i].fields[2]);
+      const double k_i = impulse / c.motor.total_impulse();
+      INFO(c.motor.name() << " at " << impulse << " N s");
+      // Relative 1e-9: the rescaled curve's integrals, exact but for rounding.
+      CHECK(thrust == Approx(c.motor.average_thrust() * (k.keeps_thrust ? 1.0 : k_i))
+                          .epsilon(1e-9));
+      CHECK(propellant == Approx(c.motor.propellant_mass() * k_i).epsilon(1e-9));
+    }
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -26,6 +26,22 @@ TEST_CASE("The profile drawing marks both CGs and the CP", "[report]") {
   CHECK(std::count(svg.begin(), svg.end(), '\n') > 5);
 }
 
+TEST_CASE("The main job's study takes the samples and seed the user gave", "[report]") {
+  // Issue 10, defect 3: `caliber design` ran 20000 samples with seed 4 whatever
+  // monte_carlo.samples and monte_carlo.seed said.
+  const Config plain = load_example_config();
+  const Config given =
+      load_example_config({{"monte_carlo.samples", "64"}, {"monte_carlo.seed", "9"}});
+  const MonteCarloConfig a = design_job_study(given, plain);
+  CHECK(a.samples == 64);
+  CHECK(a.seed == 9);
+  CHECK(a.parameters == default_robustness_study(plain).parameters);
+  // Without a monte_carlo section: the framework's 20000 samples and group 4's seed.
+  const MonteCarloConfig b = design_job_study(plain, plain);
+  CHECK(b.samples == 20000);
+  CHECK(b.seed == 4);
+}
+
 TEST_CASE("The default robustness study is the framework's group 4 about the design", "[report]") {
   Config c = load_example_config();
   const MonteCarloConfig mc = default_robustness_study(c);
@@ -34,6 +50,16 @@ TEST_CASE("The default robustness study is the framework's group 4 about the des
   REQUIRE(mc.aero_error.has_value());
   CHECK(mc.aero_error->a == -0.3);
   for (const UncertainParameter& p : mc.parameters) {
+    // Units and quantities from the configuration schema, as a study file would have them.
+    if (p.path == "wind.heading") {
+      CHECK(p.unit == "deg");
+      CHECK(p.quantity == Quantity::angle);
+      CHECK(p.distribution.b == Approx(2 * kPi));
+    }
+    if (p.path == "rocket.mass.inertia.loaded.pitch") {
+      CHECK(p.unit == "kg m^2");
+      CHECK(p.distribution.b == Approx(1.0743));  // 10 % of 10.743 kg m^2 (framework: 1.08)
+    }
     if (p.path == "motor.thrust") {
       // U(1400, 2000) N about the framework's 1706 N.
       CHECK(p.distribution.a == Approx(1400.0).epsilon(1e-12));
