@@ -4,18 +4,16 @@
 
 #include "app/mpi_support.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/core/units.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
 #include "lib/io/output_file.hpp"
-#include "sim/flight2d.hpp"
-#include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
 #include "studies/response.hpp"
+#include "studies/sim_study.hpp"
 #include "studies/sweep.hpp"
 
 namespace caliber::cli {
@@ -31,18 +29,6 @@ ConfigSource source_of(const DesignOptions& d) {
   return d.config.empty() ? ConfigSource::example() : ConfigSource::file(d.config);
 }
 
-std::string integrator_label(const Config& c) {
-  switch (c.simulation.integrator) {
-    case Integrator::dopri:
-      return "adaptive Dormand-Prince 5(4), tolerance " + format_number(c.simulation.tolerance);
-    case Integrator::ab2:
-      return "Adams-Bashforth 2, step " + format_number(c.simulation.step) + " s";
-    case Integrator::rk4:
-      break;
-  }
-  return "RK4, step " + format_number(c.simulation.step) + " s";
-}
-
 }  // namespace
 
 int run_sim(const SimOptions& options) {
@@ -52,49 +38,15 @@ int run_sim(const SimOptions& options) {
   if (!options.model.empty()) overrides.push_back({"simulation.model", options.model});
   const Config config = source_of(options.design).load(overrides);
   const bool want_trajectory = !options.trajectory.empty() || !options.design.out.empty();
-  const bool six = config.simulation.model == FlightModel::rigid_body_6dof;
-  std::vector<OutputRow> rows;
-  std::string model;
-  Flight2DOutput flight2;
-  Flight6DOutput flight6;
-  if (six) {
-    RigidBodyVehicle vehicle = RigidBodyVehicle::from_config(config);
-    vehicle.damping = !options.no_damping;
-    Flight6DOptions o = Flight6DOptions::from_config(config.simulation);
-    o.record_trajectory = want_trajectory;
-    flight6 = fly_6dof(vehicle, o);
-    rows = flight6d_rows(flight6.result);
-    model = std::string("6DOF rigid body") + (options.no_damping ? " without damping" : "") + ", " +
-            (config.aero.tables_file.empty() ? "semi-empirical tables"
-                                             : "tables " + config.aero.tables_file);
-  } else {
-    if (options.no_damping) throw InputError("--no-damping applies to --model 6dof only");
-    flight2 = fly_2dof(config, want_trajectory);
-    rows = flight_rows(flight2.result);
-    model = "2DOF point mass";
-  }
-  const std::string title = "caliber sim: " + config.name + " (" + config.source + ")\n" +
-                            "model: " + model + ", " + integrator_label(config) + "; motor " +
-                            config.motor.name() + ", " +
-                            format_fixed("%.1f", config.motor.total_impulse()) + " N s in " +
-                            format_fixed("%.2f", config.motor.burn_time()) + " s";
-  const std::vector<std::pair<std::string, std::string>> info{{"name", config.name},
-                                                              {"model", six ? "6dof" : "2dof"}};
-  write_stdout(options.json ? format_json(rows, info) : format_table(title, rows));
-  auto write_trajectory = [&](const std::filesystem::path& file) {
-    if (six) {
-      write_trajectory6d_csv(file, flight6.trajectory);
-    } else {
-      write_trajectory_csv(file, flight2.trajectory);
-    }
-  };
-  if (!options.trajectory.empty()) write_trajectory(options.trajectory);
+  const SimStudy study = compute_sim_study(config, options.no_damping, want_trajectory);
+  write_stdout(options.json ? sim_summary_json(study) : format_sim_text(study));
+  if (!options.trajectory.empty()) write_text_file(options.trajectory, sim_trajectory_csv(study));
   if (!options.design.out.empty()) {
     const std::filesystem::path dir(options.design.out);
     make_output_dir(dir);
     write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(config));
-    write_text_file(dir / "summary.json", format_json(rows, info));
-    write_trajectory(dir / "trajectory.csv");
+    write_text_file(dir / "summary.json", sim_summary_json(study));
+    write_text_file(dir / "trajectory.csv", sim_trajectory_csv(study));
     if (!options.json) {
       write_stdout("wrote " + dir.string() +
                    "/{summary.json,trajectory.csv,config.resolved.yaml}\n");

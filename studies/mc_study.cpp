@@ -69,6 +69,22 @@ std::vector<double> ranks(const std::vector<double>& x) {
   return r;
 }
 
+// The SI value that was written as `written` = value x factor: the quotient, or the double next
+// to it whose product gives back exactly what was written (x f / f is not always x), so that
+// a resumed run computes from the same report-unit values as an uninterrupted one.
+double si_value(double written, double factor) {
+  const double x = written / factor;
+  if (!std::isfinite(x) || x * factor == written) return x;
+  double up = x, down = x;
+  for (int k = 0; k < 4; ++k) {
+    up = std::nextafter(up, INFINITY);
+    down = std::nextafter(down, -INFINITY);
+    if (up * factor == written) return up;
+    if (down * factor == written) return down;
+  }
+  return x;
+}
+
 struct LoadedStudy {
   MonteCarloConfig study;
   Config design;
@@ -279,8 +295,9 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
       continue;
     }
     ++ok;
+    // In report units, the values of samples.csv: a resumed run computes from exactly these.
     for (int k = 0; k < kMcOutputCount; ++k)
-      out_values[static_cast<std::size_t>(k)].push_back(s.outputs[k]);
+      out_values[static_cast<std::size_t>(k)].push_back(s.outputs[k] * mc_outputs()[k].factor);
     for (std::size_t j = 0; j < s.inputs.size() && j < in_values.size(); ++j)
       in_values[j].push_back(s.inputs[j]);
     const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
@@ -374,7 +391,7 @@ std::string format_mc_text(const McSummary& m) {
     label.resize(std::max<std::size_t>(label.size(), 30), ' ');
     out << "  " << label;
     for (double v : statistic_values(m.statistics[static_cast<std::size_t>(k)])) {
-      out << fixed(std::abs(v * info.factor) >= 1000 ? "%10.1f" : "%10.3f", v * info.factor);
+      out << fixed(std::abs(v) >= 1000 ? "%10.1f" : "%10.3f", v);
     }
     out << "\n";
   }
@@ -411,7 +428,7 @@ std::string mc_summary_csv(const McSummary& m) {
     const McOutputInfo& info = mc_outputs()[k];
     const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
     csv.text(info.column).text(info.unit).integer(s.count);
-    for (double v : statistic_values(s)) csv.number(v * info.factor);
+    for (double v : statistic_values(s)) csv.number(v);
     csv.end_row();
   }
   return csv.take();
@@ -429,7 +446,7 @@ std::string mc_summary_json(const McSummary& m) {
     JsonObject o = JsonObject::object();
     const auto values = statistic_values(m.statistics[static_cast<std::size_t>(k)]);
     for (std::size_t i = 0; i < values.size(); ++i) {
-      o[kStatisticNames[i]] = json_number(values[i] * info.factor);
+      o[kStatisticNames[i]] = json_number(values[i]);
     }
     outputs[info.column] = std::move(o);
   }
@@ -478,7 +495,7 @@ std::string mc_gnuplot_script(const McSummary& m, std::size_t first) {
     const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
     if (!(s.max > s.min)) continue;
     const McOutputInfo& info = mc_outputs()[k];
-    const double width = (s.max - s.min) * info.factor / 40.0;
+    const double width = (s.max - s.min) / 40.0;
     const std::size_t col = first + static_cast<std::size_t>(k);
     gp << "set output " << gnuplot_string(std::string("hist_") + info.column + ".png")
        << "\nset title "
@@ -562,11 +579,12 @@ std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& fil
                   : csv_number_or_nan(f, "a number or nan (" + column + ")");
     };
     for (std::size_t i = 0; i < ni; ++i) {
-      s.inputs.push_back(value(rec.fields[3 + i], header[3 + i]) / runner.input_factors()[i]);
+      s.inputs.push_back(
+          si_value(value(rec.fields[3 + i], header[3 + i]), runner.input_factors()[i]));
     }
     for (int k = 0; k < kMcOutputCount; ++k) {
       const std::size_t at = 3 + ni + static_cast<std::size_t>(k);
-      s.outputs[k] = value(rec.fields[at], header[at]) / mc_outputs()[k].factor;
+      s.outputs[k] = si_value(value(rec.fields[at], header[at]), mc_outputs()[k].factor);
     }
     if (!done.emplace(s.index, s).second) {
       throw InputError(rec.fields[0].where.describe() + ": sample " + std::to_string(s.index) +

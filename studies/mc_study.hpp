@@ -55,7 +55,8 @@ struct OutputDrivers {
   std::vector<std::size_t> order;  ///< inputs by decreasing |SRRC|
 };
 
-/// The statistics of a Monte Carlo run, computed from its samples (SI values).
+/// The statistics of a Monte Carlo run, computed from its samples. Statistics are in report
+/// units (mc_outputs(): degrees for angles), from the values exactly as samples.csv holds them.
 struct McSummary {
   std::string design;  ///< the design's name
   MonteCarloConfig study;

@@ -155,7 +155,8 @@ void AeroTables::write(const std::string& path, const std::string& provenance) c
   }
   std::ofstream file(path, std::ios::binary);
   file << out.str();
-  if (!file) throw InputError(path + ": cannot write the aerodynamic tables");
+  file.close();  // the data reach the file (or fail: a full disk, a file-size limit) here
+  if (!file) throw OutputError(path + ": cannot write the aerodynamic tables");
 }
 
 AeroTables AeroTables::read(const std::string& path) {

@@ -1,0 +1,64 @@
+#include "studies/sim_study.hpp"
+
+#include "lib/core/errors.hpp"
+
+namespace caliber {
+namespace {
+
+std::string integrator_label(const Config& c) {
+  switch (c.simulation.integrator) {
+    case Integrator::dopri:
+      return "adaptive Dormand-Prince 5(4), tolerance " + format_number(c.simulation.tolerance);
+    case Integrator::ab2:
+      return "Adams-Bashforth 2, step " + format_number(c.simulation.step) + " s";
+    case Integrator::rk4:
+      break;
+  }
+  return "RK4, step " + format_number(c.simulation.step) + " s";
+}
+
+}  // namespace
+
+SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_trajectory) {
+  SimStudy s;
+  s.design = config.name;
+  s.source = config.source;
+  s.six_dof = config.simulation.model == FlightModel::rigid_body_6dof;
+  std::string model;
+  if (s.six_dof) {
+    RigidBodyVehicle vehicle = RigidBodyVehicle::from_config(config);
+    vehicle.damping = !no_damping;
+    Flight6DOptions o = Flight6DOptions::from_config(config.simulation);
+    o.record_trajectory = record_trajectory;
+    Flight6DOutput flight = fly_6dof(vehicle, o);
+    s.rows = flight6d_rows(flight.result);
+    s.trajectory_6dof = std::move(flight.trajectory);
+    model = std::string("6DOF rigid body") + (no_damping ? " without damping" : "") + ", " +
+            (config.aero.tables_file.empty() ? "semi-empirical tables"
+                                             : "tables " + config.aero.tables_file);
+  } else {
+    if (no_damping) throw InputError("--no-damping applies to --model 6dof only");
+    Flight2DOutput flight = fly_2dof(config, record_trajectory);
+    s.rows = flight_rows(flight.result);
+    s.trajectory_2dof = std::move(flight.trajectory);
+    model = "2DOF point mass";
+  }
+  s.description = "model: " + model + ", " + integrator_label(config) + "; motor " +
+                  config.motor.name() + ", " + format_fixed("%.1f", config.motor.total_impulse()) +
+                  " N s in " + format_fixed("%.2f", config.motor.burn_time()) + " s";
+  return s;
+}
+
+std::string format_sim_text(const SimStudy& s) {
+  return format_table("caliber sim: " + s.design + " (" + s.source + ")\n" + s.description, s.rows);
+}
+
+std::string sim_summary_json(const SimStudy& s) {
+  return format_json(s.rows, {{"name", s.design}, {"model", s.six_dof ? "6dof" : "2dof"}});
+}
+
+std::string sim_trajectory_csv(const SimStudy& s) {
+  return s.six_dof ? trajectory6d_csv(s.trajectory_6dof) : trajectory_csv(s.trajectory_2dof);
+}
+
+}  // namespace caliber
