@@ -298,19 +298,6 @@ void write_design_flights(const DesignFlights& fl, const fs::path& dir) {
   }
 }
 
-std::string stage_timing_text(const std::vector<std::pair<std::string, double>>& stages) {
-  std::ostringstream timing;
-  double total = 0.0;
-  for (const auto& [name, t] : stages) total += t;
-  for (const auto& [name, t] : stages) {
-    std::string n = name;
-    n.resize(40, ' ');
-    timing << n << fixed("%8.2f s", t) << fixed("  %5.1f %%", 100 * t / total) << "\n";
-  }
-  timing << "total                                   " << fixed("%8.2f s", total) << "\n";
-  return timing.str();
-}
-
 }  // namespace
 
 std::string format_flight_comparison(const FlightResult& a, const Flight6DResult& six) {
@@ -350,63 +337,42 @@ MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
   return study;
 }
 
-DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
-                               const fs::path& dir, int threads) {
-  using clock = std::chrono::steady_clock;
-  make_output_dir(dir);
-  const Config c = source.load(overrides);
-  std::vector<std::pair<std::string, double>> stages;
-  auto timed = [&](const std::string& name, auto&& f) {
-    const auto t0 = clock::now();
-    auto r = f();
-    stages.push_back({name, std::chrono::duration<double>(clock::now() - t0).count()});
-    return r;
-  };
-  const std::string derive = timed("requirement derivation (2DOF map)",
-                                   [&] { return run_derive_study(c, 15, 15, dir / "derive"); });
-  const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
-    return run_optimize_study(c, true, true, dir / "optimize");
-  });
-  const Config design = load_config_file((dir / "optimize" / "design.yaml").string());
-  write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
-  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  const DesignFlights flights = timed("6DOF flight of the design", [&] {
-    DesignFlights fl = fly_design(design);
-    write_design_flights(fl, dir / "flight");
-    return fl;
-  });
-  const std::string fins = timed("fin-sizing study", [&] {
-    return run_fin_sizing(ConfigSource{resolved_config_yaml(design), "design.yaml", dir.string()},
-                          {}, dir / "fins")
-        .text;
-  });
-  const MonteCarloConfig study = design_job_study(c, design);
-  McRunSettings settings;
-  settings.threads = threads;
-  const std::string mc = timed("Monte Carlo robustness check", [&] {
-    return run_monte_carlo(design, study, settings, dir / "mc");
-  });
+std::string design_verdict(const DesignJob& job) {
+  return job.feasible
+             ? "The design meets every requirement in the nominal 2DOF and 6DOF checks."
+             : "No design within the bounds meets every requirement: the report shows the design "
+               "that violates them least, and by how much.";
+}
 
+std::string design_timing_text(const DesignJob& job) {
+  std::ostringstream timing;
+  double total = 0.0;
+  for (const auto& [name, t] : job.stages) total += t;
+  for (const auto& [name, t] : job.stages) {
+    std::string n = name;
+    n.resize(40, ' ');
+    timing << n << fixed("%8.2f s", t) << fixed("  %5.1f %%", 100 * t / total) << "\n";
+  }
+  timing << "total                                   " << fixed("%8.2f s", total) << "\n";
+  return timing.str();
+}
+
+void write_design_report(const DesignJob& job, const fs::path& dir) {
   Report report(dir);
-  const std::string verdict =
-      optimized.feasible
-          ? "The design meets every requirement in the nominal 2DOF and 6DOF checks."
-          : "No design within the bounds meets every requirement: the report shows the design "
-            "that violates them least, and by how much.";
-  report.paragraph(verdict);
+  report.paragraph(design_verdict(job));
   report.heading("Design");
-  report.svg(rocket_profile_svg(design), "profile.svg",
+  report.svg(rocket_profile_svg(job.design), "profile.svg",
              "side view with the CG (loaded, empty) and the CP at Mach 0.3");
-  report.preformatted(optimized.text);
+  report.preformatted(job.optimize_text);
   report.heading("Requirement map");
   report.image("derive/requirement_map.png",
                "apogee over total impulse x empty mass, the band in red");
-  report.preformatted(derive);
+  report.preformatted(job.derive_text);
   report.heading("6DOF flight and the 2DOF beside it");
-  if (!flights.error.empty()) {
-    report.paragraph("The 6DOF flight of the design failed: " + flights.error);
+  if (!job.flight_error.empty()) {
+    report.paragraph("The 6DOF flight of the design failed: " + job.flight_error);
   } else {
-    report.preformatted(format_flight_comparison(flights.two.result, flights.six.result));
+    report.preformatted(format_flight_comparison(job.flight_2dof, job.flight_6dof));
     report.image("flight/flight.png",
                  "6DOF trajectory, static margin, angles of attack and Mach over the flight");
   }
@@ -416,27 +382,71 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   report.image("fins/margin_wind_rail_exit.png",
                "static margin at rail exit over cross wind and rail-exit speed");
   report.image("fins/margin_fin_size.png", "static margin over the ascent against fin size");
-  report.preformatted(fins);
+  report.preformatted(job.fins_text);
   report.heading("Monte Carlo robustness check");
-  report.preformatted(mc);
+  report.preformatted(job.mc_text);
   report.image("mc/dispersion.png", "apogee positions with 1, 2 and 3 sigma ellipses");
   for (const McOutputInfo& o : mc_outputs()) {
     report.image(fs::path("mc") / (std::string("hist_") + o.column + ".png"),
                  std::string(o.label) + " histogram");
   }
-  const std::string timing = stage_timing_text(stages);
   report.heading("Run");
   report.paragraph(
       "Every table above is also in the CSV files beside this report, with the gnuplot scripts "
       "that drew the "
       "plots; the resolved configuration is config.resolved.yaml and the design design.yaml.");
-  report.preformatted(timing);
-  report.write("caliber design report: " + c.name);
+  report.preformatted(design_timing_text(job));
+  report.write("caliber design report: " + job.name);
+}
+
+DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
+                               const fs::path& dir, int threads) {
+  using clock = std::chrono::steady_clock;
+  make_output_dir(dir);
+  const Config c = source.load(overrides);
+  DesignJob job;
+  job.name = c.name;
+  auto timed = [&](const std::string& name, auto&& f) {
+    const auto t0 = clock::now();
+    auto r = f();
+    job.stages.push_back({name, std::chrono::duration<double>(clock::now() - t0).count()});
+    return r;
+  };
+  job.derive_text = timed("requirement derivation (2DOF map)",
+                          [&] { return run_derive_study(c, 15, 15, dir / "derive"); });
+  const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
+    return run_optimize_study(c, true, true, dir / "optimize");
+  });
+  job.feasible = optimized.feasible;
+  job.optimize_text = optimized.text;
+  job.design = load_config_file((dir / "optimize" / "design.yaml").string());
+  write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
+  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
+  const DesignFlights flights = timed("6DOF flight of the design", [&] {
+    DesignFlights fl = fly_design(job.design);
+    write_design_flights(fl, dir / "flight");
+    return fl;
+  });
+  job.flight_error = flights.error;
+  job.flight_2dof = flights.two.result;
+  job.flight_6dof = flights.six.result;
+  job.fins_text = timed("fin-sizing study", [&] {
+    return run_fin_sizing(
+               ConfigSource{resolved_config_yaml(job.design), "design.yaml", dir.string()}, {},
+               dir / "fins")
+        .text;
+  });
+  const MonteCarloConfig study = design_job_study(c, job.design);
+  McRunSettings settings;
+  settings.threads = threads;
+  job.mc_text = timed("Monte Carlo robustness check",
+                      [&] { return run_monte_carlo(job.design, study, settings, dir / "mc"); });
+  write_design_report(job, dir);
   DesignJobResult result;
-  result.meets_requirements = optimized.feasible;
-  result.text = "caliber design: " + c.name + "\n" + verdict + "\n\n" + optimized.text + "\n" +
-                timing + "wrote " + (dir / "report.html").string() + " and " +
-                (dir / "report.md").string() + "\n";
+  result.meets_requirements = job.feasible;
+  result.text = "caliber design: " + job.name + "\n" + design_verdict(job) + "\n\n" +
+                job.optimize_text + "\n" + design_timing_text(job) + "wrote " +
+                (dir / "report.html").string() + " and " + (dir / "report.md").string() + "\n";
   return result;
 }
 

@@ -3,6 +3,8 @@
 // 6DOF check with the verification loop, the Monte Carlo robustness check, and one report.
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lib/io/config.hpp"
 #include "sim/flight6d.hpp"
@@ -13,6 +15,27 @@ struct DesignJobResult {
   bool meets_requirements = false;  ///< the verdict of the report
   std::string text;                 ///< printed summary with the stage timings
 };
+
+/// What the main job's stages found: each stage's printed text (its files are written in its
+/// own folder), the design, its flights and the time each stage took.
+struct DesignJob {
+  std::string name;  ///< the design's name
+  bool feasible = false;
+  Config design;  ///< the optimized design
+  std::string derive_text, optimize_text, fins_text, mc_text;
+  std::string flight_error;  ///< why the 6DOF or 2DOF flight of the design failed (else empty)
+  FlightResult flight_2dof;
+  Flight6DResult flight_6dof;
+  std::vector<std::pair<std::string, double>> stages;  ///< name, [s]
+};
+
+/// The report's verdict in one sentence.
+std::string design_verdict(const DesignJob& job);
+/// The stage timings as a table.
+std::string design_timing_text(const DesignJob& job);
+/// Writes DIR/report.md (images beside it), DIR/report.html (self-contained: images inline)
+/// and DIR/profile.svg from the job and the plots its stages left in DIR.
+void write_design_report(const DesignJob& job, const std::filesystem::path& dir);
 
 /// Runs the whole job on a design source and writes DIR/report.html (self-contained),
 /// DIR/report.md and every CSV, plot script, the resolved configuration and design.yaml.

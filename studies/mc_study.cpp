@@ -625,7 +625,7 @@ std::string run_monte_carlo(
   }
   return format_mc_text(summary) + "\nwrote " + dir.string() +
          "/samples.csv, summary.csv, summary.json" +
-         (plotted ? ", histograms and dispersion.png" : "") + "\n";
+         (plotted && !summary.ellipses.empty() ? ", histograms and dispersion.png" : "") + "\n";
 }
 
 std::string replay_monte_carlo_sample(const ConfigSource& source,
