@@ -351,8 +351,8 @@ TEST_CASE("aero_summary.csv has one row of 14 fields per Mach number, the model'
   // Issue 10, defect 4: every data row was split 9 + 5 (a row ended at any value equal to the
   // last one, here CN_q = CY_r by the rocket's symmetry).
   const Config c = load_example_config();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("caliber-test-aero-" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("caliber-test-aero-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   run_aero_study(c, "", dir);
   const std::vector<CsvRecord> rows = read_csv_file(dir / "aero_summary.csv");
@@ -369,7 +369,8 @@ TEST_CASE("aero_summary.csv has one row of 14 fields per Mach number, the model'
     CHECK(csv_number(r.fields[0]) == mach);
     CHECK(csv_number(r.fields[1]) == aero.cn_alpha(mach));
     CHECK(csv_number(r.fields[2]) == aero.x_cp(0.0, mach));
-    CHECK(csv_number(r.fields[3]) == (aero.x_cp(0.0, mach) - c.rocket.cg_loaded) / c.rocket.diameter);
+    CHECK(csv_number(r.fields[3]) ==
+          (aero.x_cp(0.0, mach) - c.rocket.cg_loaded) / c.rocket.diameter);
     CHECK(csv_number(r.fields[5]) == aero.drag(mach, false).total);
     CHECK(csv_number(r.fields[7]) == d.cn_q);
     CHECK(csv_number(r.fields[12]) == d.cy_r);

@@ -128,11 +128,13 @@ TEST_CASE("The configuration's lift-off check counts the rail friction, as the f
   // at lift-off. Above its weight along the 83 deg rail (222.5 N), below weight plus friction
   // with mu = 0.5 (236.2 N): the flight cannot leave the rail, so the design file is refused.
   const std::string e = error_of(example_with("thrust: 1706 N", "thrust: 230 N"));
-  CHECK_THAT(e, Catch::Contains("motor: the motor's peak thrust (230.0 N) does not exceed") &&
-                    Catch::Contains("(236.2 N for 22.863 kg at lift-off, friction coefficient 0.5)") &&
-                    Catch::Contains("cannot leave the rail"));
+  CHECK_THAT(e,
+             Catch::Contains("motor: the motor's peak thrust (230.0 N) does not exceed") &&
+                 Catch::Contains("(236.2 N for 22.863 kg at lift-off, friction coefficient 0.5)") &&
+                 Catch::Contains("cannot leave the rail"));
   // Without friction the same motor lifts the rocket.
-  CHECK_NOTHROW(load_text(example_with("thrust: 1706 N", "thrust: 230 N"), {{"rail.friction", "0"}}));
+  CHECK_NOTHROW(
+      load_text(example_with("thrust: 1706 N", "thrust: 230 N"), {{"rail.friction", "0"}}));
   // The holding force against hand computations: m g (sin e + mu cos e), a block pushed up an
   // inclined plane. Vertical: the weight alone; horizontal: the friction alone.
   CHECK(rail_holding_force(10.0, 9.80665, deg_to_rad(90.0), 0.5) == Approx(98.0665));

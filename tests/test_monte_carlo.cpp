@@ -196,7 +196,8 @@ TEST_CASE("A failed sample is recorded with its reason and the run goes on", "[m
       CHECK(s.reason.empty());
     } else {
       ++failed;
-      CHECK_THAT(s.reason, Catch::Contains("cannot leave the rail") && Catch::EndsWith("(t = 0 s)"));
+      CHECK_THAT(s.reason,
+                 Catch::Contains("cannot leave the rail") && Catch::EndsWith("(t = 0 s)"));
       for (double x : s.outputs) CHECK(std::isnan(x));
     }
   }
@@ -222,8 +223,8 @@ TEST_CASE("A 6DOF sample flies its sampled C_D: it is the design flown with that
     const McSample s = runner.run_sample(i);
     REQUIRE(s.ok);
     const Config with_cd = load_example_config({{"aerodynamics.cd", format_number(s.inputs[0])}});
-    const double apogee =
-        fly_6dof(RigidBodyVehicle::from_config(with_cd), runner.options_6dof()).result.flight.apogee;
+    const double apogee = fly_6dof(RigidBodyVehicle::from_config(with_cd), runner.options_6dof())
+                              .result.flight.apogee;
     // The sample's C_A is C_D,design x (C_D / C_D,design), the reference's C_D itself: they
     // differ by a rounding of C_A, which moves the apogee by far less than a micrometre.
     CHECK(s.outputs[kApogee] == Approx(apogee).margin(1e-6));
@@ -244,8 +245,8 @@ TEST_CASE("A 2DOF sample flies the aerodynamic error's C_X: the design with C_D 
   const Config design = load_example_config();
   const MonteCarloRunner runner(design, mc);
   REQUIRE(runner.input_names().front() == "aero_error.C_X");
-  const double nominal = fly_2dof(PointMassVehicle::from_config(design), runner.options_2dof())
-                             .result.apogee;
+  const double nominal =
+      fly_2dof(PointMassVehicle::from_config(design), runner.options_2dof()).result.apogee;
   double largest_change = 0.0;
   for (std::size_t i = 0; i < 6; ++i) {
     const McSample s = runner.run_sample(i);
@@ -303,9 +304,9 @@ TEST_CASE("A malformed samples.csv on --resume is reported with file, line and c
     std::string line = good;
     line.replace(at, line.find(',', at) - at, bad);
     std::ofstream(file, std::ios::binary) << lines[0] << "\n" << lines[1] << "\n" << line << "\n";
-    CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
-                      file.string() + ":3:" + column +
-                          ": expected a number (motor.thrust_N), got '" + bad + "'");
+    CHECK_THROWS_WITH(
+        run_monte_carlo(design, mc, resume, dir),
+        file.string() + ":3:" + column + ": expected a number (motor.thrust_N), got '" + bad + "'");
   }
   // A row that lost fields in the middle of the file (not the cut last line).
   std::ofstream(file, std::ios::binary) << lines[0] << "\n"
@@ -376,4 +377,28 @@ TEST_CASE("Study files are strict like design files", "[mc][config]") {
   CHECK_THROWS_WITH(load_study_file(file),
                     Catch::Contains("bad_study.yaml:5:") && Catch::Contains("rocket.fins.size") &&
                         Catch::Contains("cannot be varied") && Catch::Contains("wind.speed.sd"));
+}
+
+TEST_CASE("A sample file that cannot be written stops the run with its name", "[mc][outputs]") {
+  // samples.csv is streamed as samples finish; a refused write (here the file is a link to a
+  // full device) stops the run instead of losing the samples silently.
+  const fs::path dir = scratch_dir("full");
+  fs::create_symlink("/dev/full", dir / "samples.csv");
+  const MonteCarloConfig mc = thrust_study(3, FlightModel::point_mass_2dof);
+  CHECK_THROWS_WITH(run_monte_carlo(load_example_config(), mc, quiet(), dir),
+                    (dir / "samples.csv").string() + ": cannot write: No space left on device");
+  CHECK_FALSE(fs::exists(dir / "summary.json"));
+  CHECK(fs::is_character_file("/dev/full"));
+  // An exception from the per-sample callback stops the loop and comes out of run().
+  const MonteCarloRunner runner(load_example_config(),
+                                thrust_study(40, FlightModel::point_mass_2dof));
+  std::vector<std::size_t> idx(40);
+  std::iota(idx.begin(), idx.end(), 0);
+  int calls = 0;
+  CHECK_THROWS_WITH(runner.run(idx, 1,
+                               [&](const McSample&) {
+                                 if (++calls == 3) throw OutputError("disk full");
+                               }),
+                    "disk full");
+  CHECK(calls == 3);  // one thread: the samples after the failure are not flown or reported
 }

@@ -143,8 +143,8 @@ TEST_CASE("Requirement derivation: the mass interval's edges put the apogee on t
 TEST_CASE("derive reports the motor that was flown for each impulse", "[optimize][derive]") {
   // Issue 10, defect 5: with `scaling: time` the thrust column was scaled with the impulse,
   // though such a curve keeps its thrust and stretches its burn time.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("caliber-test-derive-" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("caliber-test-derive-" + std::to_string(getpid()));
   const std::string eng =
       std::string(CALIBER_SOURCE_DIR).append("/examples/motors/Cesaroni_7579M1520-P.eng");
   struct Case {
@@ -169,8 +169,8 @@ TEST_CASE("derive reports the motor that was flown for each impulse", "[optimize
       const double k_i = impulse / c.motor.total_impulse();
       INFO(c.motor.name() << " at " << impulse << " N s");
       // Relative 1e-9: the rescaled curve's integrals, exact but for rounding.
-      CHECK(thrust == Approx(c.motor.average_thrust() * (k.keeps_thrust ? 1.0 : k_i))
-                          .epsilon(1e-9));
+      CHECK(thrust ==
+            Approx(c.motor.average_thrust() * (k.keeps_thrust ? 1.0 : k_i)).epsilon(1e-9));
       CHECK(propellant == Approx(c.motor.propellant_mass() * k_i).epsilon(1e-9));
     }
   }
