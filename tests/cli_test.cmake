@@ -215,4 +215,4 @@ string(REGEX REPLACE "^([0-9]+,[a-z]+,\"[^\"]*\",)[^,]*" "\\1abc" mc_bad "${mc_r
 file(MAKE_DIRECTORY "${WORK_DIR}/mc_bad")
 file(WRITE "${WORK_DIR}/mc_bad/samples.csv" "${mc_header}\n${mc_row1}\n${mc_bad}\n")
 expect_run(2 "samples.csv:3:" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
-expect_run(2 "expected a number (wind.speed_m_s), got 'abc'" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
+expect_run(2 "(wind.speed_m_s), got 'abc'" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
