@@ -25,10 +25,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// This run's folder of scratch folders, removed when the test program ends.
+struct ScratchRoot {
+  const fs::path path =
+      fs::temp_directory_path() / ("caliber-test-outputs-" + std::to_string(getpid()));
+  ~ScratchRoot() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
 // A fresh, empty folder for one test.
 fs::path scratch_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("caliber-test-outputs-" + std::to_string(getpid())) / name;
+  static const ScratchRoot root;
+  const fs::path dir = root.path / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
