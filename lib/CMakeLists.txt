@@ -28,12 +28,14 @@ target_link_libraries(caliber_aero PUBLIC caliber_core caliber_environment calib
 
 add_library(caliber_formats
   io/atmosphere_file.cpp
+  io/csv.cpp
   io/drag_file.cpp
   io/eng_file.cpp
   io/kml.cpp
   io/motor_catalog.cpp
   io/motor_file.cpp
   io/ork_file.cpp
+  io/output_file.cpp
   io/rse_file.cpp
   io/thrust_csv.cpp)
 target_link_libraries(caliber_formats PUBLIC caliber_environment caliber_propulsion caliber_aero

@@ -226,9 +226,9 @@ std::string_view display_unit(Quantity q, UnitSystem system) {
   }
 }
 
-double to_display(double si_value, Quantity q, UnitSystem system) {
+double to_display(double value_in_si, Quantity q, UnitSystem system) {
   const std::string_view unit = display_unit(q, system);
-  return unit.empty() ? si_value : si_value / unit_factor(unit, q);
+  return unit.empty() ? value_in_si : value_in_si / unit_factor(unit, q);
 }
 
 }  // namespace caliber

@@ -48,7 +48,7 @@ enum class UnitSystem {
 /// The unit a quantity is shown in (angles in degrees in both systems).
 std::string_view display_unit(Quantity q, UnitSystem system);
 /// A value in SI as shown in display_unit(q, system).
-double to_display(double si_value, Quantity q, UnitSystem system);
+double to_display(double value_in_si, Quantity q, UnitSystem system);
 
 /// [m/s^2] standard gravity g0 (CGPM 1901): the pound-force, the "g" unit, specific impulse.
 inline constexpr double kStandardGravity = 9.80665;
