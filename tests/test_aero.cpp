@@ -15,6 +15,7 @@
 #include "lib/io/csv.hpp"
 #include "sim/flight2d.hpp"
 #include "studies/aero_study.hpp"
+#include "tests/scratch.hpp"
 
 using namespace caliber;
 
@@ -291,7 +292,8 @@ TEST_CASE("Table files round-trip", "[tables]") {
   AeroGrid grid = c.aero.grid;
   grid.beta = {-0.1, 0.0, 0.1};
   const AeroTables t = aero_model(c).tables(grid, 1.5);
-  const std::string path = "test_tables_roundtrip.csv";
+  const std::string path =
+      (caliber::testing::scratch_dir("tables-roundtrip") / "tables.csv").string();
   t.write(path, "test");
   const AeroTables back = AeroTables::read(path);
   CHECK(back.alpha().size() == 5);

@@ -15,6 +15,7 @@
 #include "lib/io/datcom.hpp"
 #include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
+#include "tests/scratch.hpp"
 
 using namespace caliber;
 
@@ -446,7 +447,7 @@ TEST_CASE("Leaving the tables is counted (clamp) or stops the flight (fail)", "[
 TEST_CASE("Table files carry the static slopes; version-1 files derive them", "[tables]") {
   const Config c = load_example_config({{"aerodynamics.grid.alpha_points", "21"}});
   const AeroTables t = aero_model(c).tables(c.aero.grid, 1.5);
-  const std::string path = "test_tables_v2.csv";
+  const std::string path = (caliber::testing::scratch_dir("tables-v2") / "tables.csv").string();
   t.write(path, "test");
   const AeroTables back = AeroTables::read(path);
   CHECK(back.slopes(0.5).cn_alpha == Approx(t.slopes(0.5).cn_alpha).epsilon(1e-12));

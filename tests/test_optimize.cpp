@@ -15,6 +15,7 @@
 #include "optimize/solvers.hpp"
 #include "sim/integrators.hpp"
 #include "studies/design_study.hpp"
+#include "tests/scratch.hpp"
 
 using namespace caliber;
 
@@ -90,8 +91,8 @@ TEST_CASE("Impulse alone free: the optimum is the root of apogee(I) = target", "
 TEST_CASE("Infeasible requirements are reported, naming the requirement and by how much",
           "[optimize]") {
   // The example's static-margin band cannot be met with its CG travel and design wind.
-  const OptimizeOutcome band =
-      run_optimize_study(load_example_config(), false, false, "test-optimize-1");
+  const OptimizeOutcome band = run_optimize_study(load_example_config(), false, false,
+                                                  caliber::testing::scratch_dir("optimize-1"));
   CHECK_FALSE(band.feasible);
   CHECK_THAT(band.text, Catch::Contains("INFEASIBLE") &&
                             Catch::Contains("static margin at rail exit") &&
@@ -100,7 +101,8 @@ TEST_CASE("Infeasible requirements are reported, naming the requirement and by h
   const Config weak = feasible_example();
   Config c = weak;
   c.optimization.impulse = {3000.0, 4000.0, false};
-  const OptimizeOutcome impulse = run_optimize_study(c, false, false, "test-optimize-2");
+  const OptimizeOutcome impulse =
+      run_optimize_study(c, false, false, caliber::testing::scratch_dir("optimize-2"));
   CHECK_FALSE(impulse.feasible);
   CHECK_THAT(impulse.text, Catch::Contains("apogee in the band") && Catch::Contains("violated by"));
 }
