@@ -13,6 +13,7 @@
 #include "studies/aero_study.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
+#include "studies/landing_output.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
 #include "studies/response.hpp"
@@ -60,6 +61,8 @@ int run_sim(const SimOptions& options) {
   const bool want_trajectory = !options.trajectory.empty() || !options.design.out.empty();
   const bool six = config.simulation.model == FlightModel::rigid_body_6dof;
   std::vector<OutputRow> rows;
+  std::optional<DescentResult> descent;
+  std::string notes;
   std::string model;
   Flight2DOutput flight2;
   Flight6DOutput flight6;
@@ -70,6 +73,8 @@ int run_sim(const SimOptions& options) {
     o.record_trajectory = want_trajectory;
     flight6 = fly_6dof(vehicle, o);
     rows = flight6d_rows(flight6.result);
+    descent = flight6.result.descent;
+    notes = data_range_notes(flight6.result.above_atmosphere_data, flight6.result.above_wind_data);
     model = std::string("6DOF rigid body") + (options.no_damping ? " without damping" : "") + ", " +
             (config.aero.tables_file.empty() ? "semi-empirical tables"
                                              : "tables " + config.aero.tables_file);
@@ -77,6 +82,8 @@ int run_sim(const SimOptions& options) {
     if (options.no_damping) throw InputError("--no-damping applies to --model 6dof only");
     flight2 = fly_2dof(config, want_trajectory);
     rows = flight_rows(flight2.result);
+    descent = flight2.descent;
+    notes = data_range_notes(flight2.above_atmosphere_data, 0.0);
     model = "2DOF point mass";
   }
   const std::string title = "caliber sim: " + config.name + " (" + config.source + ")\n" +
@@ -85,10 +92,13 @@ int run_sim(const SimOptions& options) {
                             " N s in " + fixed(config.motor.burn_time(), 2) + " s";
   const std::vector<std::pair<std::string, std::string>> info{{"name", config.name},
                                                               {"model", six ? "6dof" : "2dof"}};
+  if (descent) {
+    for (const OutputRow& r : descent_rows(*descent, config)) rows.push_back(r);
+  }
   if (options.json) {
     std::cout << format_json(rows, info);
   } else {
-    std::cout << format_table(title, rows);
+    std::cout << format_table(title, rows) << notes;
   }
   auto write_trajectory = [&](const std::filesystem::path& file) {
     if (six) {
@@ -104,10 +114,26 @@ int run_sim(const SimOptions& options) {
     write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(config));
     write_text_file(dir / "summary.json", format_json(rows, info));
     write_trajectory(dir / "trajectory.csv");
-    if (!options.json) {
-      std::cout << "wrote " << dir.string()
-                << "/{summary.json,trajectory.csv,config.resolved.yaml}\n";
+    std::string written = "summary.json,trajectory.csv,config.resolved.yaml";
+    const std::vector<DescentSample>& track = six ? flight6.descent_track : flight2.descent_track;
+    if (!track.empty()) {
+      write_descent_csv(dir / "descent.csv", track);
+      written += ",descent.csv";
     }
+    if (config.site.latitude) {
+      // The nominal flight on a map: the ascent and the descent in the launch frame.
+      std::vector<Eigen::Vector3d> ascent;
+      if (six) {
+        for (const Trajectory6DSample& p : flight6.trajectory) ascent.push_back(p.position);
+      } else {
+        for (const TrajectorySample& p : flight2.trajectory) {
+          ascent.push_back({p.downrange, 0.0, -p.altitude});
+        }
+      }
+      write_kml(dir / "flight.kml", flight_kml_scene(config, ascent, track));
+      written += ",flight.kml";
+    }
+    if (!options.json) std::cout << "wrote " << dir.string() << "/{" << written << "}\n";
   }
   return 0;
 }

@@ -204,14 +204,21 @@ PointMassVehicle PointMassVehicle::from_config(const Config& c, const SemiEmpiri
   v.reference_area = c.rocket.reference_area();
   v.drag = c.aero.drag_source == DragSource::build_up ? aero.drag_curve() : c.aero.drag;
   if (with_stability) v.stability = StaticMarginModel(aero, v.mass);
-  v.crosswind = std::abs(c.wind.speed * std::sin(c.wind.heading));
+  v.wind = c.wind_model();
+  v.crosswind = rail_crosswind(v.wind.get(), c.rail_top_height());
   v.launch = LaunchConditions::from_config(c);
+  v.recovery = recovery_from_config(c, std::make_shared<const DragCurve>(v.drag));
   return v;
+}
+
+double rail_crosswind(const WindModel* wind, double rail_top_height) {
+  return wind ? std::abs(wind->velocity(rail_top_height).y()) : 0.0;
 }
 
 Flight2DOptions Flight2DOptions::from_config(const SimulationConfig& sim) {
   Flight2DOptions o;
   o.integrator = sim.integrator_settings();
+  o.to_landing = sim.to_landing;
   return o;
 }
 
@@ -237,6 +244,25 @@ Flight2DOutput fly_2dof(const PointMassVehicle& vehicle, const Flight2DOptions& 
   if (out.result.rail_exit_time == 0.0) {
     throw SimulationError("apogee was reached before the rocket left the rail",
                           out.result.apogee_time);
+  }
+  const FlightResult& r = out.result;
+  out.above_atmosphere_data = height_above_atmosphere_data(vehicle.launch, r.apogee);
+  if (options.to_landing) {
+    if (!vehicle.recovery) {
+      throw SimulationError("the flight to landing needs the vehicle's recovery system",
+                            r.apogee_time);
+    }
+    // The point mass flies in the X-Z plane without wind and with drag along -V, so the
+    // horizontal velocity keeps its sign: at apogee it is the whole speed, downrange.
+    DescentStart start;
+    start.time = r.apogee_time;
+    start.position = {r.apogee_downrange, 0.0, -r.apogee};
+    start.velocity = {r.apogee_speed, 0.0, 0.0};
+    start.mass = vehicle.mass.at(vehicle.motor.burned_fraction(r.apogee_time)).mass;
+    DescentOutput d = fly_to_landing(*vehicle.recovery, vehicle.launch, vehicle.wind, start,
+                                     options.integrator, options.record_trajectory);
+    out.descent = d.result;
+    out.descent_track = std::move(d.track);
   }
   return out;
 }

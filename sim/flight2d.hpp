@@ -1,6 +1,8 @@
 #pragma once
 // The 2DOF point-mass flight model (docs/models.md, "2DOF point-mass model"): preliminary
 // design and the optimizer's inner model.
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "lib/aero/aero_model.hpp"
@@ -9,6 +11,7 @@
 #include "lib/io/config.hpp"
 #include "lib/mass/mass_properties.hpp"
 #include "lib/propulsion/motor.hpp"
+#include "sim/descent.hpp"
 #include "sim/flight_driver.hpp"
 #include "sim/flight_result.hpp"
 #include "sim/launch.hpp"
@@ -28,6 +31,10 @@ struct PointMassVehicle {
   LaunchConditions launch;      ///< air, gravity, rail
   StaticMarginModel stability;  ///< empty: no static-margin outputs
   double crosswind = 0.0;       ///< [m/s] wind across the rail, for the rail-exit angle of attack
+  /// The wind of the descent (the ascent feels only `crosswind`); null: calm.
+  std::shared_ptr<const WindModel> wind;
+  /// Parachutes and body drag of the descent (Flight2DOptions::to_landing); null: none.
+  std::shared_ptr<const RecoverySystem> recovery;
 
   static PointMassVehicle from_config(const Config& config);
   /// The same with an aerodynamic model already built; without stability, no static-margin
@@ -40,6 +47,8 @@ struct PointMassVehicle {
 struct Flight2DOptions {
   IntegratorSettings integrator;
   bool record_trajectory = false;  ///< samples at integrator.output_interval
+  /// Fly on after apogee to landing (sim/descent.hpp) under the vehicle's recovery system.
+  bool to_landing = false;
 
   static Flight2DOptions from_config(const SimulationConfig& sim);
 };
@@ -48,9 +57,18 @@ struct Flight2DOptions {
 struct Flight2DOutput {
   FlightResult result;
   std::vector<TrajectorySample> trajectory;  ///< empty unless requested
+  /// [m] how far the apogee lies above the top of the measured atmosphere (0: inside, or ISA).
+  double above_atmosphere_data = 0.0;
+  std::optional<DescentResult> descent;      ///< with Flight2DOptions::to_landing
+  std::vector<DescentSample> descent_track;  ///< with to_landing and record_trajectory
 };
 
-/// Flies the point mass from lift-off to apogee. Throws SimulationError (in words) when the
+/// [m/s] the wind across the rail at the rail's top [m above the site]: what the point mass's
+/// rail-exit angle of attack takes.
+double rail_crosswind(const WindModel* wind, double rail_top_height);
+
+/// Flies the point mass from lift-off to apogee, and on to landing with options.to_landing
+/// (the descent in the vehicle's wind from the apogee downrange). Throws SimulationError (in words) when the
 /// flight cannot be completed: the rocket never leaves the rail, apogee is not reached within
 /// the time limit, it leaves the atmosphere model, or the state stops being finite.
 Flight2DOutput fly_2dof(const PointMassVehicle& vehicle, const Flight2DOptions& options);

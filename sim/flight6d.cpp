@@ -131,7 +131,10 @@ class RigidBody6D {
     // The mirrored sideslip rate, beta-dot = (u_a v-dot_a - v_a u-dot_a) / (u_a^2 + v_a^2),
     // is solved the same way from v-dot.
     const Eigen::Vector3d wind_b = v - a.v_air;
-    const Eigen::Vector3d wind_rate = w.cross(wind_b);
+    // d/dt of T_BI W(h): the body's rotation (-w x wind_B) and, for a wind that varies with
+    // height (shear, a profile, turbulence), T_BI dW/dh times the climb rate.
+    Eigen::Vector3d wind_rate = w.cross(wind_b);
+    if (v_.wind) wind_rate -= a.t_bi * (v_.wind->gradient(a.height) * -dy[2]);
     const double u_dot = w.z() * v.y() - w.y() * v.z() + (qs * cx + thrust) / m.mass + g_b.x();
     const double ua = a.v_air.x(), va = a.v_air.y(), wa = a.v_air.z();
     const double w_dot0 = w.y() * v.x() - w.x() * v.y() + qs * cz0 * f[2] / m.mass + g_b.z();
@@ -317,6 +320,8 @@ class Recorder6D {
         f.apogee_downrange = y[0];
         r.apogee_crossrange = y[1];
         r.apogee_horizontal_speed = std::hypot(v_i.x(), v_i.y());
+        r.apogee_position = y.segment<3>(0);
+        r.apogee_velocity = v_i;
         break;
     }
   }
@@ -387,15 +392,20 @@ RigidBodyVehicle RigidBodyVehicle::from_config(const Config& c) {
         aero.tables(c.aero.grid, c.aero.moment_reference, axial));
     v.stability = StaticMarginModel(aero, v.mass);
   }
-  if (c.wind.speed > 0.0)
-    v.wind = std::make_shared<const ConstantWind>(c.wind.speed, c.wind.heading);
+  v.wind = c.wind_model();
   v.launch = LaunchConditions::from_config(c);
+  // The body's drag in the descent: the configured power-off C_D(Mach), or the build-up's.
+  const DragCurve body = c.aero.drag_source == DragSource::build_up
+                             ? aero_model(c).drag_curve()
+                             : c.aero.drag;
+  v.recovery = recovery_from_config(c, std::make_shared<const DragCurve>(body));
   return v;
 }
 
 Flight6DOptions Flight6DOptions::from_config(const SimulationConfig& sim) {
   Flight6DOptions o;
   o.integrator = sim.integrator_settings();
+  o.to_landing = sim.to_landing;
   return o;
 }
 
@@ -407,7 +417,25 @@ Flight6DOutput fly_6dof(const RigidBodyVehicle& vehicle, const Flight6DOptions& 
   y.segment<4>(6) =
       quaternion_from_euler(vehicle.launch.rail_heading, vehicle.launch.rail_elevation, 0.0);
   Flight6DOutput out = integrate(sys, y, options, false);
-  out.result.flight.liftoff_mass = vehicle.mass.loaded().mass;
+  Flight6DResult& r = out.result;
+  r.flight.liftoff_mass = vehicle.mass.loaded().mass;
+  r.above_atmosphere_data = height_above_atmosphere_data(vehicle.launch, r.flight.apogee);
+  r.above_wind_data = height_above_wind_data(vehicle.wind.get(), r.flight.apogee);
+  if (options.to_landing) {
+    if (!vehicle.recovery) {
+      throw SimulationError("the flight to landing needs the vehicle's recovery system",
+                            r.flight.apogee_time);
+    }
+    DescentStart start;
+    start.time = r.flight.apogee_time;
+    start.position = r.apogee_position;
+    start.velocity = r.apogee_velocity;
+    start.mass = vehicle.mass.at(vehicle.motor.burned_fraction(start.time)).mass;
+    DescentOutput d = fly_to_landing(*vehicle.recovery, vehicle.launch, vehicle.wind, start,
+                                     options.integrator, options.record_trajectory);
+    r.descent = d.result;
+    out.descent_track = std::move(d.track);
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 // high-fidelity check of candidate designs and the model inside Monte Carlo.
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "lib/aero/aero_model.hpp"
@@ -12,6 +13,7 @@
 #include "lib/io/config.hpp"
 #include "lib/mass/mass_properties.hpp"
 #include "lib/propulsion/motor.hpp"
+#include "sim/descent.hpp"
 #include "sim/flight_driver.hpp"
 #include "sim/flight_result.hpp"
 #include "sim/frames.hpp"
@@ -31,6 +33,8 @@ struct RigidBodyVehicle {
   double diameter = 0.0;                     ///< [m] caliber of the static margin
   std::shared_ptr<const WindModel> wind;     ///< null: calm
   LaunchConditions launch;                   ///< air, gravity, rail
+  /// Parachutes and body drag of the descent (Flight6DOptions::to_landing); null: none.
+  std::shared_ptr<const RecoverySystem> recovery;
   bool damping = true;  ///< false: every rate and alpha-dot derivative is dropped
   /// The 17-table convention has alpha-dot derivatives but no sideslip-rate terms. With this
   /// on (default), the sideslip plane gets the mirrored alpha-dot terms of the axisymmetric
@@ -73,6 +77,9 @@ struct Flight6DOptions {
   /// Flights whose total angle of attack exceeds this at more than 15 m/s of airspeed after
   /// rail exit are reported as tumbling (a statically unstable design).
   double tumble_alpha = 1.0472;  ///< [rad] (60 deg)
+  /// Fly on after apogee: the descent (sim/descent.hpp) under the vehicle's recovery system
+  /// in its wind, to landing, with the integrator's tolerance.
+  bool to_landing = false;
 
   static Flight6DOptions from_config(const SimulationConfig& sim);
 };
@@ -91,6 +98,13 @@ struct Flight6DResult {
   long table_range_evaluations = 0;
   /// Largest |norm(q) - 1| the integrator produced in one step before renormalisation.
   double quaternion_drift = 0.0;
+  Eigen::Vector3d apogee_position = Eigen::Vector3d::Zero();  ///< [m] launch frame (Z down)
+  Eigen::Vector3d apogee_velocity = Eigen::Vector3d::Zero();  ///< [m/s] launch frame
+  /// [m] how far the apogee lies above the top of the measured atmosphere (0: inside it, or
+  /// ISA) and above a tabulated wind's top (its last value was held there).
+  double above_atmosphere_data = 0.0;
+  double above_wind_data = 0.0;
+  std::optional<DescentResult> descent;  ///< the descent to landing (Flight6DOptions::to_landing)
 };
 
 /// One row of a 6DOF trajectory.
@@ -108,11 +122,13 @@ struct Trajectory6DSample {
 struct Flight6DOutput {
   Flight6DResult result;
   std::vector<Trajectory6DSample> trajectory;
+  std::vector<DescentSample> descent_track;  ///< with record_trajectory and to_landing
 };
 
-/// Flies the rigid body from the rail to apogee (or, with a free-flight start, for
-/// integrator.max_time). Throws SimulationError in words for a flight that tumbles, never
-/// leaves the rail, leaves the atmosphere model or becomes non-finite.
+/// Flies the rigid body from the rail to apogee, and on to landing with options.to_landing
+/// (or, with a free-flight start, for integrator.max_time). Throws SimulationError in words for
+/// a flight that tumbles, never leaves the rail, leaves the atmosphere model or becomes
+/// non-finite, or a descent that does not land in time.
 Flight6DOutput fly_6dof(const RigidBodyVehicle& vehicle, const Flight6DOptions& options);
 Flight6DOutput fly_6dof_free(const RigidBodyVehicle& vehicle, const Flight6DOptions& options,
                              const FreeFlightStart& start);

@@ -67,6 +67,10 @@ const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
       {"static_margin_min_cal", "static margin, minimum", "cal", 1.0},
       {"static_margin_max_cal", "static margin, maximum", "cal", 1.0},
       {"max_alpha_deg", "max angle of attack", "deg", 180.0 / kPi},
+      {"landing_downrange_m", "landing point along the rail direction", "m", 1.0},
+      {"landing_crossrange_m", "landing point right of the rail direction", "m", 1.0},
+      {"landing_time_s", "time of landing", "s", 1.0},
+      {"landing_descent_rate_mps", "descent rate at landing", "m/s", 1.0},
   }};
   return outputs;
 }
@@ -82,6 +86,10 @@ MonteCarloRunner::MonteCarloRunner(const Config& design, const MonteCarloConfig&
     nominal6_ = RigidBodyVehicle::from_config(design);
   } else {
     nominal2_ = PointMassVehicle::from_config(design);
+  }
+  if (design.wind.turbulence) {
+    turbulence_ = std::make_shared<const TurbulenceModel>(
+        design.wind.turbulence->settings(design.site.altitude));
   }
   for (const UncertainParameter& p : study.parameters) {
     nominal_.push_back(nominal_value(design, p.path));
@@ -169,27 +177,51 @@ Config MonteCarloRunner::sample_config(std::size_t index, std::vector<double>& i
   return c;
 }
 
-RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c,
-                                                const std::array<double, 6>& aero) const {
+std::shared_ptr<const WindModel> MonteCarloRunner::sample_wind(
+    const Config& c, std::optional<std::size_t> index) const {
+  std::shared_ptr<const WindModel> w = c.wind_model();
+  if (turbulence_ && index) w = turbulence_->realize(std::move(w), study_.seed, *index);
+  return w;
+}
+
+namespace {
+
+// The sample's recovery: the body's drag follows a sampled C_D (the build-up's stays).
+std::shared_ptr<const RecoverySystem> sample_recovery(const Config& c,
+                                                      const RecoverySystem* nominal) {
+  std::shared_ptr<const DragCurve> body =
+      c.aero.drag_source == DragSource::build_up && nominal
+          ? nominal->body.curve
+          : std::make_shared<const DragCurve>(c.aero.drag);
+  return recovery_from_config(c, std::move(body));
+}
+
+}  // namespace
+
+RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c, const std::array<double, 6>& aero,
+                                                std::optional<std::size_t> index) const {
   RigidBodyVehicle v = nominal6_;
   v.motor = c.motor;
   v.mass = c.mass_model();
   v.stability.set_mass(v.mass);
-  v.wind = c.wind.speed != 0.0 ? std::make_shared<const ConstantWind>(c.wind.speed, c.wind.heading)
-                               : nullptr;
+  v.wind = sample_wind(c, index);
   v.launch = LaunchConditions::from_config(c);
+  v.recovery = sample_recovery(c, nominal6_.recovery.get());
   v.aero_factor = aero;
   return v;
 }
 
-PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c) const {
+PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c,
+                                                std::optional<std::size_t> index) const {
   PointMassVehicle v = nominal2_;
   v.motor = c.motor;
   v.mass = c.mass_model();
   if (c.aero.drag_source != DragSource::build_up) v.drag = c.aero.drag;
   v.stability.set_mass(v.mass);
-  v.crosswind = std::abs(c.wind.speed * std::sin(c.wind.heading));
+  v.wind = sample_wind(c, index);
+  v.crosswind = rail_crosswind(v.wind.get(), c.rail_top_height());
   v.launch = LaunchConditions::from_config(c);
+  v.recovery = sample_recovery(c, nominal2_.recovery.get());
   return v;
 }
 
@@ -200,8 +232,10 @@ McSample MonteCarloRunner::run_sample(std::size_t index) const {
   try {
     std::array<double, 6> aero;
     const Config c = sample_config(index, s.inputs, aero);
+    std::optional<DescentResult> descent;
     if (study_.model == FlightModel::rigid_body_6dof) {
-      const Flight6DResult r = fly_6dof(vehicle_6dof(c, aero), options6_).result;
+      const Flight6DResult r = fly_6dof(vehicle_6dof(c, aero, index), options6_).result;
+      descent = r.descent;
       const FlightResult& f = r.flight;
       s.outputs = {f.apogee,
                    f.apogee_time,
@@ -224,7 +258,9 @@ McSample MonteCarloRunner::run_sample(std::size_t index) const {
         return s;
       }
     } else {
-      const FlightResult f = fly_2dof(vehicle_2dof(c), options2_).result;
+      const Flight2DOutput out = fly_2dof(vehicle_2dof(c, index), options2_);
+      const FlightResult& f = out.result;
+      descent = out.descent;
       s.outputs = {f.apogee,
                    f.apogee_time,
                    f.max_speed,
@@ -239,8 +275,16 @@ McSample MonteCarloRunner::run_sample(std::size_t index) const {
                    f.static_margin_max,
                    f.rail_exit_alpha};
     }
-    for (double x : s.outputs) {
-      if (!std::isfinite(x)) {
+    for (int k = kFirstLandingOutput; k < kMcOutputCount; ++k) s.outputs[k] = NAN;
+    if (descent) {
+      s.outputs[kLandingDownrange] = descent->landing_point.x();
+      s.outputs[kLandingCrossrange] = descent->landing_point.y();
+      s.outputs[kLandingTime] = descent->landing_time;
+      s.outputs[kLandingDescentRate] = descent->landing_descent_rate;
+    }
+    for (int k = 0; k < kMcOutputCount; ++k) {
+      if (k >= kFirstLandingOutput && !descent) continue;  // not flown to landing
+      if (!std::isfinite(s.outputs[k])) {
         s.reason = "the flight produced a non-finite result";
         return s;
       }

@@ -6,9 +6,11 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "lib/environment/turbulence.hpp"
 #include "lib/io/config.hpp"
 #include "sim/flight2d.hpp"
 #include "sim/flight6d.hpp"
@@ -30,8 +32,16 @@ enum McOutput : int {
   kMarginMin,
   kMarginMax,
   kMaxAlpha,
+  // The landing (simulation.to_landing; NaN otherwise): launch-frame point, time since
+  // ignition, the downward speed at impact.
+  kLandingDownrange,
+  kLandingCrossrange,
+  kLandingTime,
+  kLandingDescentRate,
   kMcOutputCount
 };
+/// The first of the outputs that exist only for flights to landing.
+inline constexpr int kFirstLandingOutput = kLandingDownrange;
 
 struct McOutputInfo {
   const char* column;  ///< CSV column, unit suffixed ("apogee_m")
@@ -66,11 +76,18 @@ class MonteCarloRunner {
                        std::array<double, 6>& aero) const;
   /// Flies sample i. Thread-safe; never throws for a failed flight (the sample records why).
   McSample run_sample(std::size_t index) const;
-  /// The 6DOF vehicle of a sample configuration (for --replay).
-  RigidBodyVehicle vehicle_6dof(const Config& sample, const std::array<double, 6>& aero) const;
+  /// The 6DOF vehicle of a sample configuration (for --replay); with the sample's index its
+  /// wind carries the sample's turbulence (wind.turbulence), without it the mean wind.
+  RigidBodyVehicle vehicle_6dof(const Config& sample, const std::array<double, 6>& aero,
+                                std::optional<std::size_t> index = std::nullopt) const;
   Flight6DOptions options_6dof() const { return options6_; }
   Flight2DOptions options_2dof() const { return options2_; }
-  PointMassVehicle vehicle_2dof(const Config& sample) const;
+  PointMassVehicle vehicle_2dof(const Config& sample,
+                                std::optional<std::size_t> index = std::nullopt) const;
+  /// The wind of a sample configuration: its mean wind plus, with an index and
+  /// wind.turbulence, the field of that sample (seeded by the study's seed and the index).
+  std::shared_ptr<const WindModel> sample_wind(const Config& sample,
+                                               std::optional<std::size_t> index) const;
 
   /// Flies the given sample indices on `threads` OpenMP threads (0: all), calling
   /// `on_done` (serialised) as each finishes. Results come back in the order of `indices`.
@@ -87,6 +104,7 @@ class MonteCarloRunner {
   PointMassVehicle nominal2_;
   Flight6DOptions options6_;
   Flight2DOptions options2_;
+  std::shared_ptr<const TurbulenceModel> turbulence_;  // built once per run (wind.turbulence)
   std::vector<double> nominal_;  // the design's value of each parameter
   std::vector<std::string> input_names_, input_units_;
   std::vector<double> input_factors_;

@@ -1,2 +1,2 @@
-add_library(caliber_studies aero_study.cpp design_report.cpp design_study.cpp mc_study.cpp output.cpp response.cpp sweep.cpp)
+add_library(caliber_studies aero_study.cpp design_report.cpp design_study.cpp landing_output.cpp mc_study.cpp output.cpp response.cpp sweep.cpp)
 target_link_libraries(caliber_studies PUBLIC caliber_optimize)

@@ -523,13 +523,13 @@ std::string replay_monte_carlo_sample(const ConfigSource& source,
   if (ls.study.model == FlightModel::rigid_body_6dof) {
     Flight6DOptions o = runner.options_6dof();
     o.record_trajectory = true;
-    const Flight6DOutput f = fly_6dof(runner.vehicle_6dof(c, aero), o);
+    const Flight6DOutput f = fly_6dof(runner.vehicle_6dof(c, aero, index), o);
     out << format_table("6DOF flight of the sample", flight6d_rows(f.result));
     write_trajectory6d_csv(dir / ("replay_" + std::to_string(index) + ".csv"), f.trajectory);
   } else {
     Flight2DOptions o = runner.options_2dof();
     o.record_trajectory = true;
-    const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c), o);
+    const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c, index), o);
     out << format_table("2DOF flight of the sample", flight_rows(f.result));
     write_trajectory_csv(dir / ("replay_" + std::to_string(index) + ".csv"), f.trajectory);
   }

@@ -50,6 +50,8 @@ constexpr std::array kInertia{UnitEntry{"kg m^2", 1.0},
                               UnitEntry{"lb ft^2", kPound* kFoot* kFoot}};
 constexpr std::array kTemperatureDifference{UnitEntry{"K", 1.0}, UnitEntry{"degC", 1.0},
                                             UnitEntry{"degF", 5.0 / 9.0}};
+constexpr std::array kArea{UnitEntry{"m^2", 1.0}, UnitEntry{"m2", 1.0}, UnitEntry{"cm^2", 1e-4},
+                           UnitEntry{"in^2", kInch* kInch}, UnitEntry{"ft^2", kFoot* kFoot}};
 constexpr std::array<UnitEntry, 0> kNone{};
 
 std::span<const UnitEntry> units_of(Quantity q) {
@@ -74,6 +76,8 @@ std::span<const UnitEntry> units_of(Quantity q) {
       return kInertia;
     case Quantity::temperature_difference:
       return kTemperatureDifference;
+    case Quantity::area:
+      return kArea;
     case Quantity::dimensionless:
       return kNone;
   }
@@ -125,6 +129,8 @@ std::string_view quantity_name(Quantity q) {
       return "a moment of inertia";
     case Quantity::temperature_difference:
       return "a temperature difference";
+    case Quantity::area:
+      return "an area";
   }
   return "a value";
 }
@@ -153,6 +159,8 @@ std::string_view si_unit(Quantity q) {
       return "kg m^2";
     case Quantity::temperature_difference:
       return "K";
+    case Quantity::area:
+      return "m^2";
   }
   return "";
 }

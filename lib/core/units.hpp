@@ -18,6 +18,7 @@ enum class Quantity {
   impulse,
   inertia,
   temperature_difference,
+  area,
 };
 
 /// Name of a quantity in error messages ("a length").

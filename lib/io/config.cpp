@@ -193,6 +193,7 @@ class Resolver {
 
   void run() {
     resolve_geometry();
+    resolve_environment();
     resolve_motor();
     resolve_aero();
     if (!reader_.errors().empty()) return;
@@ -214,15 +215,9 @@ class Resolver {
     reader_.error(node, path, message);
   }
 
-  void resolve_geometry() {
-    RocketConfig& r = c_.rocket;
-    if (r.nose.shape == NoseShape::lv_haack) r.nose.parameter = 1.0 / 3.0;
-    if (r.nose.shape == NoseShape::conical || r.nose.shape == NoseShape::ogive ||
-        r.nose.shape == NoseShape::ellipsoid || r.nose.shape == NoseShape::von_karman) {
-      r.nose.parameter = 0.0;
-    }
-    FinConfig& f = r.fins;
-    f.name = "fins";
+  // Fin dimensions of the shapes given by fewer numbers; the name of an unnamed set.
+  static void resolve_fins(FinConfig& f, const std::string& name) {
+    if (f.name.empty()) f.name = name;
     if (f.shape == FinShape::clipped_delta) {
       // The framework's family: root 2D, tip D, span D, 45 deg leading-edge sweep.
       f.root_chord = 2.0 * f.size;
@@ -232,7 +227,136 @@ class Resolver {
     } else {
       f.size = 0.0;
     }
-    if (f.flush_aft) f.position = r.length - r.boattail_length - f.root_chord;
+    if (f.shape == FinShape::elliptical) f.tip_chord = f.sweep_length = 0.0;
+  }
+
+  void resolve_geometry() {
+    RocketConfig& r = c_.rocket;
+    if (r.nose.shape == NoseShape::lv_haack) r.nose.parameter = 1.0 / 3.0;
+    if (r.nose.shape == NoseShape::conical || r.nose.shape == NoseShape::ogive ||
+        r.nose.shape == NoseShape::ellipsoid || r.nose.shape == NoseShape::von_karman) {
+      r.nose.parameter = 0.0;
+    }
+    if (r.general_form()) {
+      // Each part starts at the diameter before it unless it says otherwise; a step in
+      // diameter would be a surface the aerodynamic model does not see.
+      double before = kNaN, x = r.nose.length, last_tube_end = r.nose.length, largest = 0.0;
+      for (std::size_t i = 0; i < r.body.size(); ++i) {
+        BodyPartConfig& p = r.body[i];
+        const std::string path = "rocket.body[" + std::to_string(i) + "]." +
+                                 (p.transition ? "transition" : "tube");
+        if (p.name.empty()) {
+          p.name = std::string(p.transition ? "transition " : "tube ") + std::to_string(i + 1);
+        }
+        if (std::isnan(p.fore_diameter)) {
+          if (i == 0) {
+            bad(path + (p.transition ? ".fore_diameter" : ".diameter"),
+                "missing: the first body part gives the diameter the nose's base joins");
+            return;
+          }
+          p.fore_diameter = before;
+        }
+        if (!p.transition) p.aft_diameter = p.fore_diameter;
+        if (i > 0 && std::abs(p.fore_diameter - before) > 1e-3 * before) {
+          bad(path + (p.transition ? ".fore_diameter" : ".diameter"),
+              "a step from " + with_unit(before, "m") + " to " + with_unit(p.fore_diameter, "m") +
+                  " at " + with_unit(x, "m") +
+                  ": join different diameters with a transition (the aerodynamic model has no "
+                  "steps)");
+        }
+        x += p.length;
+        if (!p.transition) last_tube_end = x;
+        largest = std::max({largest, p.fore_diameter, p.aft_diameter});
+        before = p.aft_diameter;
+      }
+      r.length = x;
+      r.diameter = largest;
+      r.boattail_length = x - last_tube_end;
+      r.boattail_aft_diameter = before;
+    }
+    resolve_fins(r.fins, "fins");
+    for (std::size_t i = 0; i < r.more_fins.size(); ++i) {
+      resolve_fins(r.more_fins[i], "fins " + std::to_string(i + 2));
+    }
+    auto flush = [&](FinConfig& f) {
+      if (f.flush_aft) f.position = r.length - r.boattail_length - f.root_chord;
+    };
+    flush(r.fins);
+    for (FinConfig& f : r.more_fins) flush(f);
+  }
+
+  // The measured atmosphere and wind files, read once; the directions that need the rail's
+  // azimuth.
+  void resolve_environment() {
+    auto load = [&](MeasuredFile& m, const std::string& key) {
+      try {
+        m.data = std::make_shared<const AtmosphereData>(read_atmosphere_file(m.file));
+      } catch (const InputError& e) {
+        bad(key, e.what());
+      }
+    };
+    SiteConfig& site = c_.site;
+    if (site.atmosphere) {
+      load(*site.atmosphere, "site.atmosphere.file");
+      if (site.atmosphere->data) {
+        if (!site.atmosphere->data->has_atmosphere()) {
+          bad("site.atmosphere.file",
+              site.atmosphere->file +
+                  " has no temperature or pressure (a wind-only file belongs in wind.file)");
+        } else {
+          try {
+            site.atmosphere->data->profile(site.altitude);
+          } catch (const InputError& e) {
+            bad("site.atmosphere.file", e.what());
+          }
+        }
+      }
+    }
+    WindConfig& w = c_.wind;
+    const bool azimuth = c_.rail.azimuth.has_value();
+    if (w.from && !azimuth) {
+      bad("wind.from",
+          "a meteorological direction needs rail.azimuth (the rail's direction from north) to "
+          "place the wind in the launch frame");
+    }
+    if (site.latitude && !azimuth) {
+      bad("site.latitude", "a map of the flight needs rail.azimuth (the rail's direction from north)");
+    }
+    if (w.model == WindModelKind::profile) {
+      load(w.profile, "wind.file");
+      if (w.profile.data && !w.profile.data->has_wind()) {
+        bad("wind.file", w.profile.file + " has no wind speed and direction");
+        w.profile.data.reset();
+      }
+      if (!azimuth) {
+        bad("wind.file",
+            "a wind file's directions are meteorological: it needs rail.azimuth (the rail's "
+            "direction from north)");
+      }
+    }
+    if (!reader_.errors().empty()) return;
+    try {
+      c_.wind_model();
+    } catch (const InputError& e) {
+      bad("wind", e.what());
+    }
+    if (c_.recovery) {
+      const std::vector<ParachuteConfig>& p = c_.recovery->parachutes;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const std::string path = "recovery.parachutes[" + std::to_string(i) + "]";
+        if (p[i].name.empty()) bad(path + ".name", "a parachute needs a name");
+        for (std::size_t k = 0; k < i; ++k) {
+          if (p[k].name == p[i].name) bad(path + ".name", "'" + p[i].name + "' is named twice");
+        }
+        if (p[i].released_by.empty()) continue;
+        bool found = false;
+        for (std::size_t k = 0; k < p.size(); ++k) found |= k != i && p[k].name == p[i].released_by;
+        if (!found) {
+          bad(path + ".released_by",
+              "'" + p[i].released_by + "' is not the name of another parachute");
+        }
+      }
+    }
   }
 
   void resolve_motor() {
@@ -370,26 +494,27 @@ class Resolver {
             "must be greater than min (" + format_number(r->min) + ")");
       }
     }
-    if (std::isnan(o.design_wind)) o.design_wind = c_.wind.speed;
+    if (std::isnan(o.design_wind)) o.design_wind = c_.rail_top_wind_speed();
   }
 
   void check_physics() {
     RocketConfig& r = c_.rocket;
-    FinConfig& f = r.fins;
+    const bool general = r.general_form();
+    const double nose_base = general ? r.body.front().fore_diameter : r.diameter;
     if (r.nose.length >= r.length) {
       bad("rocket.nose.length", "the nose (" + with_unit(r.nose.length, "m") +
                                     ") must be shorter than the rocket (" +
                                     with_unit(r.length, "m") + ")");
     }
     if (r.nose.shape == NoseShape::secant_ogive) {
-      const double min_ratio = 0.5 * r.diameter / std::hypot(r.nose.length, 0.5 * r.diameter);
+      const double min_ratio = 0.5 * nose_base / std::hypot(r.nose.length, 0.5 * nose_base);
       if (r.nose.parameter < min_ratio) {
         bad("rocket.nose.parameter", "a secant ogive's arc radius ratio must be at least " +
                                          format_number(min_ratio) +
                                          " (the arc must reach the base)");
       }
     }
-    if (r.boattail_length > 0.0) {
+    if (!general && r.boattail_length > 0.0) {
       if (r.boattail_aft_diameter >= r.diameter) {
         bad("rocket.boattail.aft_diameter",
             "a boattail narrows the body: the aft diameter must be less than the body diameter " +
@@ -399,17 +524,38 @@ class Resolver {
         bad("rocket.boattail.length", "nose and boattail together are longer than the rocket");
       }
     }
-    const double base_diameter = r.boattail_length > 0.0 ? r.boattail_aft_diameter : r.diameter;
+    const double base_diameter = r.airframe().aft_diameter();
     if (c_.motor_spec.nozzle_exit_diameter > base_diameter) {
       bad("motor.nozzle_exit_diameter",
           "the nozzle exit is wider than the base (" + with_unit(base_diameter, "m") + ")");
     }
-    if (f.position < r.nose.length || f.position + f.root_chord > r.length + 1e-12) {
-      bad("rocket.fins.position",
-          "the fin root (" + with_unit(f.position, "m") + " to " +
-              with_unit(f.position + f.root_chord, "m") +
-              " aft of the nose tip) must lie on the body between the nose base and the aft end (" +
-              with_unit(r.nose.length, "m") + " to " + with_unit(r.length, "m") + ")");
+    auto check_fins = [&](const FinConfig& f, const std::string& path) {
+      if (f.position < r.nose.length || f.position + f.root_chord > r.length + 1e-12) {
+        bad(path + ".position",
+            "the fin root (" + with_unit(f.position, "m") + " to " +
+                with_unit(f.position + f.root_chord, "m") +
+                " aft of the nose tip) must lie on the body between the nose base and the aft "
+                "end (" +
+                with_unit(r.nose.length, "m") + " to " + with_unit(r.length, "m") + ")");
+      }
+    };
+    check_fins(r.fins, general ? "rocket.fin_sets[0]" : "rocket.fins");
+    for (std::size_t i = 0; i < r.more_fins.size(); ++i) {
+      check_fins(r.more_fins[i], "rocket.fin_sets[" + std::to_string(i + 1) + "]");
+    }
+    if (const RailGuidesConfig* g = r.guides()) {
+      const std::string key = r.rail_buttons ? "rocket.rail_buttons" : "rocket.launch_lug";
+      if (g->aft > r.length) {
+        bad(key + ".aft", "the aft guide (" + with_unit(g->aft, "m") +
+                              ") lies behind the rocket's aft end (" + with_unit(r.length, "m") +
+                              ")");
+      } else if (!(c_.rail_travel() > 0.0)) {
+        bad("rail.length", "the rail (" + with_unit(c_.rail.length, "m") +
+                               ") is no longer than the aft rail guide's distance from the "
+                               "rocket's aft end (" +
+                               with_unit(r.length - g->aft, "m") +
+                               "): the rocket would be free before it moves");
+      }
     }
     const MassModel model = c_.mass_model();
     for (const auto& [key, cg] :
@@ -470,13 +616,33 @@ double RocketConfig::reference_area() const { return 0.25 * kPi * diameter * dia
 
 Airframe RocketConfig::airframe() const {
   Airframe a;
-  a.nose = {nose.shape, nose.length, diameter, nose.parameter};
-  const double tube = length - nose.length - boattail_length;
-  a.sections.push_back({"body tube", tube, diameter, diameter});
-  if (boattail_length > 0.0) {
-    a.sections.push_back({"boattail", boattail_length, diameter, boattail_aft_diameter});
+  if (general_form()) {
+    a.nose = {nose.shape, nose.length, body.front().fore_diameter, nose.parameter};
+    for (const BodyPartConfig& p : body) {
+      a.sections.push_back({p.name, p.length, p.fore_diameter, p.aft_diameter});
+    }
+  } else {
+    a.nose = {nose.shape, nose.length, diameter, nose.parameter};
+    const double tube = length - nose.length - boattail_length;
+    a.sections.push_back({"body tube", tube, diameter, diameter});
+    if (boattail_length > 0.0) {
+      a.sections.push_back({"boattail", boattail_length, diameter, boattail_aft_diameter});
+    }
   }
   a.fin_sets.push_back(static_cast<const FinSet&>(fins));
+  for (const FinConfig& f : more_fins) a.fin_sets.push_back(static_cast<const FinSet&>(f));
+  if (rail_buttons) {
+    a.guides.kind = RailGuides::Kind::buttons;
+    a.guides.height = rail_buttons->height.value_or(0.0);
+    a.guides.width = rail_buttons->diameter.value_or(0.0);
+  } else if (launch_lug) {
+    a.guides.kind = RailGuides::Kind::lug;
+    a.guides.height = a.guides.width = launch_lug->diameter.value_or(0.0);
+  }
+  if (const RailGuidesConfig* g = guides()) {
+    a.guides.fore_position = g->fore;
+    a.guides.aft_position = g->aft;
+  }
   a.roughness = roughness;
   return a;
 }
@@ -485,16 +651,54 @@ MassModelParameters Config::mass_parameters() const {
   const MassConfig& m = rocket.mass;
   MassModelParameters p;
   const Airframe a = rocket.airframe();
-  if (m.nose_wall || m.body_wall) {
-    if (!m.nose_wall || !m.body_wall) {
-      throw InputError("walls: give both the nose and the body wall (or neither)");
+  // The shells: each part's own wall or mass, else the airframe's walls (mass.walls); a part
+  // with neither has no shell (its mass is among the components).
+  auto check_wall = [](const WallConfig& w, const std::string& what) {
+    if (!(w.thickness > 0.0 && w.density > 0.0)) {
+      throw InputError(what + ": a wall needs a thickness > 0 m and a density > 0 kg/m^3");
     }
-    const NoseGeometry nose = make_nose_geometry(a.nose);
-    p.components =
-        airframe_shells(a, nose.x, nose.r, {m.nose_wall->thickness, m.nose_wall->density},
-                        {m.body_wall->thickness, m.body_wall->density});
+  };
+  const NoseGeometry nose = make_nose_geometry(a.nose);
+  const std::optional<WallConfig> nose_wall = rocket.nose.wall ? rocket.nose.wall : m.nose_wall;
+  if (rocket.nose.mass || nose_wall) {
+    double mass = 0.0;
+    if (rocket.nose.mass) {
+      mass = *rocket.nose.mass;
+    } else {
+      check_wall(*nose_wall, "the nose");
+      mass = shell_area(nose.x, nose.r) * nose_wall->thickness * nose_wall->density;
+    }
+    p.components.push_back(shell_of_revolution({"nose"}, mass, nose.x, nose.r));
   }
-  if (m.fin_density) p.fin_sets.push_back(airframe_fin_mass(a, 0, *m.fin_density));
+  for (std::size_t i = 0; i < a.sections.size(); ++i) {
+    const BodySection& s = a.sections[i];
+    const BodyPartConfig* part = rocket.general_form() ? &rocket.body[i] : nullptr;
+    std::optional<WallConfig> wall = part && part->wall ? part->wall : m.body_wall;
+    const std::optional<double> own = part ? part->mass : std::nullopt;
+    if (!own && !wall) continue;
+    const double x0 = a.section_start(i), r0 = 0.5 * s.fore_diameter, r1 = 0.5 * s.aft_diameter;
+    double mass = 0.0;
+    if (own) {
+      mass = *own;
+    } else {
+      check_wall(*wall, s.name);
+      const double area = s.is_tube() ? tube_area(s.length, r0) : frustum_area(s.length, r0, r1);
+      mass = area * wall->thickness * wall->density;
+    }
+    p.components.push_back(s.is_tube() ? thin_tube({s.name}, mass, x0, s.length, r0)
+                                        : conical_shell({s.name}, mass, x0, s.length, r0, r1));
+  }
+  // Fin sets from their planform: the set's own density or mass, else mass.fin_density.
+  for (std::size_t i = 0; i < a.fin_sets.size(); ++i) {
+    const FinConfig& f = i == 0 ? rocket.fins : rocket.more_fins[i - 1];
+    std::optional<double> density = f.density ? f.density : m.fin_density;
+    if (f.mass) {
+      const double plates =
+          f.count * planform_moments(fin_planform(a.fin_sets[i])).area * f.thickness;
+      density = *f.mass / plates;
+    }
+    if (density) p.fin_sets.push_back(airframe_fin_mass(a, i, *density));
+  }
   for (const MassComponentConfig& c : m.components) {
     const PartLabel label{c.name, c.role};
     switch (c.shape) {
@@ -513,6 +717,9 @@ MassModelParameters Config::mass_parameters() const {
         p.components.push_back(thin_tube(label, c.mass, c.position, c.length, 0.5 * c.diameter));
         break;
     }
+    MassComponent& added = p.components.back();
+    if (c.roll_inertia) added.inertia.x() = *c.roll_inertia;
+    if (c.pitch_inertia) added.inertia.y() = added.inertia.z() = *c.pitch_inertia;
   }
   if (std::isfinite(m.empty)) p.empty_mass = m.empty;
   p.adjust = m.adjust;
@@ -543,6 +750,67 @@ MassModelParameters Config::mass_parameters() const {
 }
 
 MassModel Config::mass_model() const { return MassModel::build(mass_parameters()); }
+
+double Config::rail_travel() const {
+  const RailGuidesConfig* g = rocket.guides();
+  return g ? rail.length - (rocket.length - g->aft) : rail.length;
+}
+
+Atmosphere Config::atmosphere() const {
+  if (site.atmosphere && site.atmosphere->data) {
+    return Atmosphere::from_profile(site.atmosphere->data->profile(site.altitude),
+                                    site.temperature_offset);
+  }
+  return Atmosphere(site.temperature_offset);
+}
+
+double WindConfig::launch_heading(std::optional<double> rail_azimuth) const {
+  if (!from) return heading;
+  if (!rail_azimuth) {
+    throw InputError("wind.from: a meteorological direction needs rail.azimuth");
+  }
+  return launch_frame_heading(*from, *rail_azimuth);
+}
+
+TurbulenceSettings TurbulenceConfig::settings(double site_altitude) const {
+  TurbulenceSettings s = TurbulenceSettings::for_severity(intensity, spectrum);
+  if (sigma) s.sigma = *sigma;
+  s.site_altitude = site_altitude;
+  s.top = top;
+  return s;
+}
+
+std::shared_ptr<const WindModel> Config::wind_model() const {
+  const WindConfig& w = wind;
+  constexpr double kNoCap = std::numeric_limits<double>::infinity();
+  switch (w.model) {
+    case WindModelKind::constant:
+      if (w.speed == 0.0) return nullptr;
+      return std::make_shared<const ConstantWind>(w.speed, w.launch_heading(rail.azimuth));
+    case WindModelKind::power_law:
+      if (w.speed == 0.0) return nullptr;
+      return std::make_shared<const PowerLawWind>(w.speed, w.launch_heading(rail.azimuth),
+                                                  w.reference_height, w.exponent,
+                                                  w.top.value_or(kNoCap));
+    case WindModelKind::logarithmic:
+      if (w.speed == 0.0) return nullptr;
+      return std::make_shared<const LogarithmicWind>(w.speed, w.launch_heading(rail.azimuth),
+                                                     w.reference_height, w.roughness,
+                                                     w.top.value_or(kNoCap));
+    case WindModelKind::profile:
+      if (!w.profile.data) throw InputError("wind.file: the wind profile was not read");
+      if (!rail.azimuth) throw InputError("wind.file: a wind profile needs rail.azimuth");
+      return w.profile.data->wind(site.altitude, *rail.azimuth);
+  }
+  return nullptr;
+}
+
+double Config::rail_top_wind_speed() const {
+  const std::shared_ptr<const WindModel> w = wind_model();
+  if (!w) return 0.0;
+  const Eigen::Vector3d v = w->velocity(rail_top_height());
+  return std::hypot(v.x(), v.y());
+}
 
 bool Config::same_values(const Config& other) const {
   Config a = *this, b = other;

@@ -1,5 +1,7 @@
 #pragma once
 // The one configuration type of caliber: read once from YAML, checked once, all SI.
+#include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,43 +14,147 @@
 #include "lib/core/integration.hpp"
 #include "lib/core/random.hpp"
 #include "lib/core/units.hpp"
+#include "lib/environment/atmosphere.hpp"
+#include "lib/environment/turbulence.hpp"
+#include "lib/environment/wind.hpp"
+#include "lib/io/atmosphere_file.hpp"
 #include "lib/mass/mass_model.hpp"
 #include "lib/mass/mass_properties.hpp"
 #include "lib/propulsion/motor.hpp"
 
 namespace caliber {
 
+/// A measured atmosphere or wind file (lib/io/atmosphere_file.hpp: a CSV profile or a
+/// University of Wyoming sounding) as the design file names it, read once on load.
+struct MeasuredFile {
+  std::string file;                            ///< absolute path
+  std::shared_ptr<const AtmosphereData> data;  ///< its contents (filled on load)
+  /// The same when they name the same file: the data follow from it.
+  bool operator==(const MeasuredFile& other) const { return file == other.file; }
+};
+
 struct SiteConfig {
   double altitude = 0.0;              ///< [m] above mean sea level
-  double temperature_offset = 0.0;    ///< [K] ISA + offset
+  double temperature_offset = 0.0;    ///< [K] ISA + offset (or added to the measured profile)
   double gravity = kStandardGravity;  ///< [m/s^2]
+  std::optional<double> latitude;     ///< [rad] geodetic, for maps (KML) only
+  std::optional<double> longitude;    ///< [rad] east positive, for maps (KML) only
+  /// A measured atmosphere (temperature and pressure against altitude) instead of ISA.
+  std::optional<MeasuredFile> atmosphere;
   bool operator==(const SiteConfig&) const = default;
 };
 
 struct RailConfig {
-  double length = 0.0;     ///< [m] travel until the rocket is free
+  /// [m] the rail's length; without rail guides on the rocket, the travel until it is free
+  double length = 0.0;
   double elevation = 0.0;  ///< [rad] above the horizon
   double friction = 0.0;   ///< dynamic friction coefficient
+  /// [rad] direction the rail points, clockwise from true north: the launch frame's X axis
+  std::optional<double> azimuth;
   bool operator==(const RailConfig&) const = default;
 };
 
+/// How the mean wind varies with height (lib/environment/wind.hpp).
+enum class WindModelKind { constant, power_law, logarithmic, profile };
+
+/// Continuous turbulence of the Monte Carlo samples (lib/environment/turbulence.hpp).
+struct TurbulenceConfig {
+  TurbulenceSpectrum spectrum = TurbulenceSpectrum::dryden;
+  /// A named intensity, or (when `sigma` is set) that intensity for every component.
+  TurbulenceSeverity intensity = TurbulenceSeverity::light;
+  std::optional<double> sigma;  ///< [m/s]
+  double top = 10000.0;         ///< [m] above the site: the field is generated up to here
+  /// The settings of lib/environment for a site altitude [m].
+  TurbulenceSettings settings(double site_altitude) const;
+  bool operator==(const TurbulenceConfig&) const = default;
+};
+
 struct WindConfig {
-  double speed = 0.0;    ///< [m/s]
-  double heading = 0.0;  ///< [rad] direction it blows toward, from the rail direction to the right
+  WindModelKind model = WindModelKind::constant;
+  double speed = 0.0;  ///< [m/s] constant, or at reference_height (power-law, logarithmic)
+  /// [rad] direction it blows toward, from the rail direction to the right (when `from` is
+  /// not given)
+  double heading = 0.0;
+  /// [rad] direction it blows FROM, clockwise from true north (needs rail.azimuth)
+  std::optional<double> from;
+  double reference_height = 10.0;  ///< [m] above the site, where `speed` is measured
+  double exponent = 0.0;           ///< power law's a
+  double roughness = 0.0;          ///< [m] logarithmic law's z0
+  std::optional<double> top;       ///< [m] above the site: the law holds its value above
+  MeasuredFile profile;  ///< model profile: speed and direction against height (else empty)
+  std::optional<TurbulenceConfig> turbulence;
+
+  /// [rad] the launch-frame heading (blowing toward, from X toward Y) for a rail azimuth.
+  double launch_heading(std::optional<double> rail_azimuth) const;
   bool operator==(const WindConfig&) const = default;
+};
+
+/// What brings a parachute out (sim/descent.hpp DeploymentTrigger).
+enum class DeployEvent { apogee, delay, altitude };
+
+struct ParachuteConfig {
+  std::string name;
+  double cd_area = 0.0;  ///< [m^2] C_D times the canopy's reference area, fully open
+  DeployEvent deploy = DeployEvent::apogee;
+  double delay = 0.0;               ///< [s] after apogee (deploy: delay)
+  double altitude = 0.0;            ///< [m] above the site, descending (deploy: altitude)
+  double opening_time = 0.0;        ///< [s] deployment to full inflation
+  double inflation_exponent = 1.0;  ///< n of the inflation law (Knacke)
+  std::string released_by;          ///< the parachute whose deployment cuts this one away
+  bool operator==(const ParachuteConfig&) const = default;
+};
+
+/// Recovery: the parachutes and the body's own drag during the descent (sim/descent.hpp).
+struct RecoveryConfig {
+  double attitude_factor = 1.0;  ///< multiplies the body's zero-lift drag area
+  std::vector<ParachuteConfig> parachutes;
+  bool operator==(const RecoveryConfig&) const = default;
+};
+
+/// A uniform wall of the airframe's shells.
+struct WallConfig {
+  double thickness = 0.0;  ///< [m]
+  double density = 0.0;    ///< [kg/m^3]
+  bool operator==(const WallConfig&) const = default;
 };
 
 struct NoseConfig {
   NoseShape shape = NoseShape::ogive;
   double length = 0.0;     ///< [m]
   double parameter = 0.0;  ///< shape parameter where the shape has one (see NoseShape)
+  std::optional<WallConfig> wall;  ///< its shell's wall (default: rocket.mass.walls.nose)
+  std::optional<double> mass;      ///< [kg] its shell's mass instead of a wall
   bool operator==(const NoseConfig&) const = default;
 };
 
 /// A set of identical flat fins, resolved to trapezoidal dimensions.
 struct FinConfig : FinSet {
-  bool flush_aft = false;  ///< position follows the aft end (written back as 'aft')
+  bool flush_aft = false;  ///< position follows the aft end of the last tube (written as 'aft')
+  std::optional<double> density;  ///< [kg/m^3] plate material (default: rocket.mass.fin_density)
+  std::optional<double> mass;     ///< [kg] the whole set, instead of a density
   bool operator==(const FinConfig&) const = default;
+};
+
+/// One body part of the general form: a tube or a conical transition.
+struct BodyPartConfig {
+  bool transition = false;
+  std::string name;
+  double length = 0.0;         ///< [m]
+  double fore_diameter = 0.0;  ///< [m] a tube's diameter; default: the diameter before it
+  double aft_diameter = 0.0;   ///< [m] a transition's (a tube's: its diameter)
+  std::optional<WallConfig> wall;  ///< its shell's wall (default: rocket.mass.walls.body)
+  std::optional<double> mass;      ///< [kg] its shell's mass instead of a wall
+  bool operator==(const BodyPartConfig&) const = default;
+};
+
+/// Rail buttons or a launch lug: the aft one sets the rail travel; with their size they add
+/// their drag.
+struct RailGuidesConfig {
+  double fore = 0.0;            ///< [m] fore button (lug front) aft of the nose tip
+  double aft = 0.0;             ///< [m] aft button (lug rear) aft of the nose tip
+  std::optional<double> height;    ///< [m] how far a button stands off the body
+  std::optional<double> diameter;  ///< [m] button (or lug) outer diameter
+  bool operator==(const RailGuidesConfig&) const = default;
 };
 
 /// How a component's mass is spread (lib/mass/shapes.hpp).
@@ -64,14 +170,9 @@ struct MassComponentConfig {
   double length = 0.0;          ///< [m] (not for points)
   double diameter = 0.0;        ///< [m] outer (not for points)
   double inner_diameter = 0.0;  ///< [m] hollow cylinder only
+  std::optional<double> roll_inertia;   ///< [kg m^2] about its CG, instead of its shape's
+  std::optional<double> pitch_inertia;  ///< [kg m^2] about its CG (yaw alike), instead of its shape's
   bool operator==(const MassComponentConfig&) const = default;
-};
-
-/// A uniform wall of the airframe's shells.
-struct WallConfig {
-  double thickness = 0.0;  ///< [m]
-  double density = 0.0;    ///< [kg/m^3]
-  bool operator==(const WallConfig&) const = default;
 };
 
 /// Given values of one mass state (the published framework's inputs); absent ones follow from
@@ -96,20 +197,33 @@ struct MassConfig {
   bool operator==(const MassConfig&) const = default;
 };
 
+/// The airframe in one of two forms. The simple form: one body diameter, the overall length,
+/// the nose, one fin set and an optional boattail. The general form (`body` given): the nose,
+/// body parts of any diameter (tubes and conical transitions) and several fin sets (the first
+/// is `fins`, the others `more_fins`). Both resolve `diameter` (the largest: the reference
+/// length), `length` and `boattail_length` (what lies aft of the last tube, so that the fins'
+/// 'aft' position is the aft end of the last tube in both).
 struct RocketConfig {
   double diameter = 0.0;  ///< [m] body outer diameter, the reference length
   double length = 0.0;    ///< [m] nose tip to aft end
   NoseConfig nose;
-  FinConfig fins;
-  double boattail_length = 0.0;        ///< [m] 0 = none
-  double boattail_aft_diameter = 0.0;  ///< [m]
-  double roughness = 20e-6;            ///< [m] equivalent sand roughness of the surface
+  FinConfig fins;  ///< the first fin set: the one the optimizer sizes
+  double boattail_length = 0.0;        ///< [m] 0 = none (general form: aft of the last tube)
+  double boattail_aft_diameter = 0.0;  ///< [m] (general form: the aft diameter)
+  std::vector<BodyPartConfig> body;    ///< the general form's body parts (empty: simple form)
+  std::vector<FinConfig> more_fins;    ///< the general form's fin sets after the first
+  std::optional<RailGuidesConfig> rail_buttons, launch_lug;  ///< at most one of them
+  double roughness = 20e-6;  ///< [m] equivalent sand roughness of the surface
   MassConfig mass;
 
+  bool general_form() const { return !body.empty(); }
   double reference_area() const;  ///< [m^2] pi d^2 / 4
-  /// The outer shape as the physics takes it: nose, the body tube and the optional boattail,
-  /// the fin set.
+  /// The outer shape as the physics takes it: nose, body sections, fin sets, rail guides.
   Airframe airframe() const;
+  /// The rail guides, if any (buttons or lug).
+  const RailGuidesConfig* guides() const {
+    return rail_buttons ? &*rail_buttons : launch_lug ? &*launch_lug : nullptr;
+  }
   bool operator==(const RocketConfig&) const = default;
 };
 
@@ -191,6 +305,7 @@ struct RequirementsConfig {
   double static_margin_min = 1.0;   ///< [calibers]
   double static_margin_max = 2.0;   ///< [calibers]
   double payload_mass = 0.0;        ///< [kg]
+  std::optional<double> landing_radius;  ///< [m] P(landing within it of the site) is reported
   bool operator==(const RequirementsConfig&) const = default;
 };
 
@@ -204,6 +319,7 @@ struct SimulationConfig {
   double tolerance = 1e-8;        ///< relative, per step (dopri)
   double max_time = 300.0;        ///< [s]
   double output_interval = 0.05;  ///< [s]
+  bool to_landing = false;        ///< fly the descent after apogee (recovery, wind) to landing
   /// The integrator settings of a flight with these values.
   IntegratorSettings integrator_settings() const;
   bool operator==(const SimulationConfig&) const = default;
@@ -275,6 +391,7 @@ struct Config {
     bool operator==(const MotorFileFacts&) const = default;
   } motor_facts;
   AeroConfig aero;
+  std::optional<RecoveryConfig> recovery;  ///< parachutes; absent: a ballistic descent
   RequirementsConfig requirements;
   OptimizationConfig optimization;
   SimulationConfig simulation;
@@ -286,6 +403,18 @@ struct Config {
   MassModelParameters mass_parameters() const;
   /// Mass, CG and inertia along the burn (lib/mass/mass_model.hpp).
   MassModel mass_model() const;
+  /// [m] how far the rocket travels along the rail until it is free: the rail's length less
+  /// the aft rail guide's distance from the rocket's aft end (the rocket standing at the rail's
+  /// foot), or the rail's length without guides.
+  double rail_travel() const;
+  /// [m] height above the site of the rail's top end (of the travel).
+  double rail_top_height() const { return rail_travel() * std::sin(rail.elevation); }
+  /// The air: the measured profile (with the temperature offset) or ISA + offset.
+  Atmosphere atmosphere() const;
+  /// The mean wind in the launch frame; null for calm.
+  std::shared_ptr<const WindModel> wind_model() const;
+  /// [m/s] the mean wind's speed at the rail's top (the design wind's default).
+  double rail_top_wind_speed() const;
   /// Equal in every value (the file it came from aside).
   bool same_values(const Config& other) const;
   bool operator==(const Config&) const = default;

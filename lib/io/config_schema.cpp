@@ -31,6 +31,7 @@ const EnumWords<NoseShape> kNoseShapes{
 const EnumWords<FinShape> kFinShapes{
     {FinShape::clipped_delta, {"clipped-delta", "root 2D, tip D, span D, 45 deg sweep"}},
     {FinShape::trapezoidal, {"trapezoidal", "root, tip, span and sweep given"}},
+    {FinShape::elliptical, {"elliptical", "root chord and span given"}},
 };
 const EnumWords<FinEdges> kFinEdges{
     {FinEdges::square, {"square", "blunt, as cut"}},
@@ -76,20 +77,65 @@ const EnumWords<DistributionKind> kDistributions{
 const std::vector<WordInfo> kBuildUp{{"build-up", "caliber's component drag model"}};
 const std::vector<WordInfo> kAft{{"aft", "flush with the aft end of the body"}};
 
+const EnumWords<WindModelKind> kWindModels{
+    {WindModelKind::constant, {"constant", "the same wind at every height"}},
+    {WindModelKind::power_law, {"power-law", "v_ref (h / reference_height)^exponent"}},
+    {WindModelKind::logarithmic,
+     {"logarithmic", "v_ref ln(h / roughness) / ln(reference_height / roughness)"}},
+    {WindModelKind::profile, {"profile", "speed and direction against height from file"}},
+};
+const EnumWords<TurbulenceSpectrum> kSpectra{
+    {TurbulenceSpectrum::dryden, {"dryden", "MIL-F-8785C Dryden spectra"}},
+    {TurbulenceSpectrum::von_karman, {"von-karman", "MIL-F-8785C von Karman spectra"}},
+};
+const EnumWords<TurbulenceSeverity> kIntensities{
+    {TurbulenceSeverity::light, {"light", "W20 = 15 kt, the 1e-2 exceedance curve (MIL-F-8785C)"}},
+    {TurbulenceSeverity::moderate, {"moderate", "W20 = 30 kt, the 1e-3 curve"}},
+    {TurbulenceSeverity::severe, {"severe", "W20 = 45 kt, the 1e-5 curve"}},
+};
+const EnumWords<DeployEvent> kDeployEvents{
+    {DeployEvent::apogee, {"apogee", "at apogee"}},
+    {DeployEvent::delay, {"delay", "delay seconds after apogee"}},
+    {DeployEvent::altitude, {"altitude", "descending through altitude above the site"}},
+};
+
+void describe_measured_file(ConfigVisitor& v, MeasuredFile& m) {
+  v.file_path({"file",
+               "CSV profile (height_m or altitude_m, temperature_K/_C, pressure_Pa/_hPa, "
+               "wind_speed_mps/_kt with wind_direction_deg) or a University of Wyoming TEXT:LIST "
+               "sounding"},
+              m.file, true);
+}
+
 void describe_site(ConfigVisitor& v, SiteConfig& s) {
   v.quantity({"altitude", "launch site above mean sea level", Quantity::length, "m",
               closed(-500.0, 20000.0), true},
              s.altitude, std::nullopt);
-  v.quantity({"temperature_offset", "ISA + offset (hot day > 0)", Quantity::temperature_difference,
-              "K", closed(-80.0, 80.0), true},
+  v.quantity({"temperature_offset", "ISA + offset (hot day > 0), or added to the measured profile",
+              Quantity::temperature_difference, "K", closed(-80.0, 80.0), true},
              s.temperature_offset, 0.0);
   v.quantity({"gravity", "constant gravity", Quantity::acceleration, "m/s^2", positive(30.0), true},
              s.gravity, kStandardGravity);
+  v.optional_quantity({"latitude", "geodetic latitude, north positive (maps only: KML)",
+                       Quantity::angle, "deg", closed(-deg_to_rad(89.9), deg_to_rad(89.9))},
+                      s.latitude);
+  v.optional_quantity({"longitude", "longitude, east positive (maps only: KML)", Quantity::angle,
+                       "deg", closed(-kPi, kPi)},
+                      s.longitude);
+  v.require(s.latitude.has_value() == s.longitude.has_value(), "latitude",
+            "give both latitude and longitude (or neither)");
+  optional_section(v,
+                   {"atmosphere",
+                    "a measured atmosphere (temperature, pressure) instead of ISA; beyond its "
+                    "ends the air continues with the ISA lapse rates"},
+                   s.atmosphere, describe_measured_file);
 }
 
 void describe_rail(ConfigVisitor& v, RailConfig& r) {
-  v.quantity({"length", "travel along the rail until the rocket is free", Quantity::length, "m",
-              positive(100.0), true},
+  v.quantity({"length",
+              "the rail's length: with rocket.rail_buttons or launch_lug the travel is this less "
+              "the aft guide's distance from the rocket's aft end; without, the travel",
+              Quantity::length, "m", positive(100.0), true},
              r.length, std::nullopt);
   v.quantity({"elevation", "rail angle above the horizon", Quantity::angle, "deg",
               positive(deg_to_rad(90.0)), true},
@@ -97,16 +143,168 @@ void describe_rail(ConfigVisitor& v, RailConfig& r) {
   v.quantity({"friction", "dynamic friction coefficient of the rail guides",
               Quantity::dimensionless, "", closed(0.0, 2.0), true},
              r.friction, 0.0);
+  v.optional_quantity({"azimuth",
+                       "direction the rail points, clockwise from true north: the launch frame's "
+                       "X (needed by wind.from, wind files and maps)",
+                       Quantity::angle, "deg", closed(-2 * kPi, 2 * kPi)},
+                      r.azimuth);
+}
+
+void describe_turbulence(ConfigVisitor& v, TurbulenceConfig& t) {
+  choice(v, {"model", "turbulence spectra"}, t.spectrum, kSpectra, TurbulenceSpectrum::dryden);
+  int word = t.sigma ? -1 : kIntensities.index(t.intensity);
+  double sigma = t.sigma.value_or(kNaN);
+  v.quantity_or_word({"intensity",
+                      "MIL-F-8785C's light, moderate or severe, or one sigma for every "
+                      "component at every height",
+                      Quantity::speed, "m/s", positive(50.0)},
+                     sigma, word, kIntensities.words(),
+                     std::pair{kNaN, kIntensities.index(TurbulenceSeverity::light)});
+  if (v.reading()) {
+    t.sigma.reset();
+    if (word >= 0) {
+      t.intensity = kIntensities.at(word);
+    } else if (std::isfinite(sigma)) {
+      t.sigma = sigma;
+    }
+  }
+  v.quantity({"top", "height above the site up to which the field is drawn (held above)",
+              Quantity::length, "m", closed(10.0, 50000.0)},
+             t.top, 10000.0);
 }
 
 void describe_wind(ConfigVisitor& v, WindConfig& w) {
-  v.quantity({"speed", "constant wind parallel to the ground", Quantity::speed, "m/s",
-              closed(0.0, 100.0), true},
-             w.speed, 0.0);
+  choice(v, {"model", "how the wind varies with height"}, w.model, kWindModels,
+         WindModelKind::constant);
+  const bool law = w.model != WindModelKind::profile;
+  v.when(law, "model is not profile", [&] {
+    v.quantity({"speed",
+                "wind parallel to the ground (power-law, logarithmic: at reference_height)",
+                Quantity::speed, "m/s", closed(0.0, 100.0), true},
+               w.speed, 0.0);
+    const FieldInfo heading_info{
+        "heading",
+        "direction it blows toward, from the rail's direction; 90 deg = to the right (or from)",
+        Quantity::angle,
+        "deg",
+        closed(-2 * kPi, 2 * kPi),
+        true};
+    const FieldInfo from_info{"from",
+                              "direction it blows FROM, clockwise from true north, as weather "
+                              "reports give it (or heading; needs rail.azimuth)",
+                              Quantity::angle,
+                              "deg",
+                              closed(-2 * kPi, 2 * kPi),
+                              true};
+    if (v.reading()) {
+      std::optional<double> heading;
+      v.optional_quantity(heading_info, heading);
+      v.optional_quantity(from_info, w.from);
+      v.require(!(heading && w.from), "from",
+                "give one of heading (toward, from the rail's direction) and from (the "
+                "meteorological direction)");
+      w.heading = heading.value_or(0.0);
+    } else {
+      if (!w.from || v.mode() == ConfigVisitor::Mode::document) {
+        v.quantity(heading_info, w.heading, 0.0);
+      }
+      v.optional_quantity(from_info, w.from);
+    }
+  });
+  const bool shear = w.model == WindModelKind::power_law || w.model == WindModelKind::logarithmic;
+  v.when(shear, "model is power-law or logarithmic", [&] {
+    v.quantity({"reference_height", "height above the site where speed is measured",
+                Quantity::length, "m", positive(1000.0)},
+               w.reference_height, 10.0);
+    v.optional_quantity({"top", "height above the site where the law stops (held above)",
+                         Quantity::length, "m", positive(1e5)},
+                        w.top);
+  });
+  v.when(w.model == WindModelKind::power_law, "model is power-law", [&] {
+    v.quantity({"exponent", "a: about 1/7 over open flat land, less over water",
+                Quantity::dimensionless, "", closed(0.0, 1.0), true},
+               w.exponent, std::nullopt);
+  });
+  v.when(w.model == WindModelKind::logarithmic, "model is logarithmic", [&] {
+    v.quantity({"roughness",
+                "roughness length z0: 0.0002 m water, 0.03 m open grass, 0.1 m crops, 1 m "
+                "towns",
+                Quantity::length, "m", positive(10.0)},
+               w.roughness, std::nullopt);
+  });
+  v.when(w.model == WindModelKind::profile, "model is profile", [&] {
+    v.file_path({"file",
+                 "wind speed and direction against height: a CSV profile (wind_speed_*, "
+                 "wind_direction_deg) or a University of Wyoming sounding"},
+                w.profile.file, true);
+  });
+  optional_section(v,
+                   {"turbulence",
+                    "continuous turbulence for the Monte Carlo (each sample draws its own field "
+                    "from the study's seed); single flights fly the mean wind"},
+                   w.turbulence, describe_turbulence);
+}
+
+void describe_parachute(ConfigVisitor& v, ParachuteConfig& p) {
+  v.text({"name", "unique name (released_by refers to it)"}, p.name, std::nullopt);
+  v.quantity({"cd_area", "C_D times the canopy's reference area, fully open", Quantity::area,
+              "m^2", positive(1e4), true},
+             p.cd_area, std::nullopt);
+  choice(v, {"deploy", "what brings it out"}, p.deploy, kDeployEvents, DeployEvent::apogee);
+  v.when(p.deploy == DeployEvent::delay, "deploy is delay", [&] {
+    v.quantity({"delay", "time after apogee", Quantity::time, "s", non_negative(3600.0), true},
+               p.delay, std::nullopt);
+  });
+  v.when(p.deploy == DeployEvent::altitude, "deploy is altitude", [&] {
+    v.quantity({"altitude", "height above the site, descending", Quantity::length, "m",
+                positive(1e5), true},
+               p.altitude, std::nullopt);
+  });
+  v.quantity({"opening_time", "deployment to full inflation", Quantity::time, "s",
+              non_negative(60.0), true},
+             p.opening_time, 0.0);
+  v.quantity({"inflation_exponent",
+              "n of C_D A (t / opening_time)^n: 6 flat circular, 2 extended skirt, 1 ribbon "
+              "(Knacke)",
+              Quantity::dimensionless, "", positive(20.0)},
+             p.inflation_exponent, 1.0);
+  v.text({"released_by", "the parachute whose deployment cuts this one away (empty: none)"},
+         p.released_by, std::string());
+}
+
+void describe_recovery(ConfigVisitor& v, RecoveryConfig& r) {
+  defaulted_section(v, {"body", "the rocket's own drag during the descent"}, r,
+                    [](ConfigVisitor& v, RecoveryConfig& r) {
+                      v.quantity({"attitude_factor",
+                                  "multiplies the body's zero-lift drag area: 1 nose first; "
+                                  "side-on about 1.2 L d / (C_D A_ref)",
+                                  Quantity::dimensionless, "", positive(1000.0), true},
+                                 r.attitude_factor, 1.0);
+                    });
+  list_of(v, {"parachutes", "the parachutes, each deployed by its own event"}, r.parachutes,
+          describe_parachute);
+}
+
+void describe_wall(ConfigVisitor& v, WallConfig& w) {
+  v.quantity({"thickness", "wall thickness", Quantity::length, "m", positive(0.1)}, w.thickness,
+             std::nullopt);
   v.quantity(
-      {"heading", "direction it blows toward, from the rail's direction; 90 deg = to the right",
-       Quantity::angle, "deg", closed(-2 * kPi, 2 * kPi), true},
-      w.heading, 0.0);
+      {"density", "material density [kg/m^3]", Quantity::dimensionless, "", positive(30000.0)},
+      w.density, std::nullopt);
+}
+
+// A part's own mass for the component mass model: a wall over its shape or its mass.
+void describe_part_mass(ConfigVisitor& v, std::optional<WallConfig>& wall,
+                        std::optional<double>& mass) {
+  optional_section(v,
+                   {"wall",
+                    "its shell of uniform wall over its outer shape (default: the rocket's "
+                    "mass.walls)"},
+                   wall, describe_wall);
+  v.optional_quantity({"mass", "its shell's mass (instead of a wall; its shape spreads it)",
+                       Quantity::mass, "kg", non_negative(1e5)},
+                      mass);
+  v.require(!(wall && mass), "mass", "give the part a wall or a mass, not both");
 }
 
 void describe_nose(ConfigVisitor& v, NoseConfig& n) {
@@ -125,6 +323,7 @@ void describe_nose(ConfigVisitor& v, NoseConfig& n) {
   v.when(n.shape == NoseShape::power, "shape is power", [&] { with_range(positive(1.0)); });
   v.when(n.shape == NoseShape::parabolic, "shape is parabolic",
          [&] { with_range(closed(0.0, 1.0)); });
+  describe_part_mass(v, n.wall, n.mass);
 }
 
 void describe_fins(ConfigVisitor& v, FinConfig& f) {
@@ -169,11 +368,31 @@ void describe_fins(ConfigVisitor& v, FinConfig& f) {
       }
     }
   });
+  v.when(f.shape == FinShape::elliptical, "shape is elliptical", [&] {
+    v.quantity({"root_chord", "root chord", Quantity::length, "m", positive(10.0)}, f.root_chord,
+               std::nullopt);
+    v.quantity({"span", "exposed semi-span, root to tip", Quantity::length, "m", positive(10.0)},
+               f.span, std::nullopt);
+  });
   int word = f.flush_aft ? 0 : -1;
-  v.quantity_or_word(
-      {"position", "root leading edge aft of the nose tip", Quantity::length, "m", positive(50.0)},
-      f.position, word, kAft, std::nullopt);
+  v.quantity_or_word({"position",
+                      "root leading edge aft of the nose tip, or aft: the root's trailing edge at "
+                      "the aft end of the last tube",
+                      Quantity::length, "m", positive(50.0)},
+                     f.position, word, kAft, std::nullopt);
   if (v.reading()) f.flush_aft = word == 0;
+  v.quantity({"cant", "incidence of every fin; positive rolls the rocket clockwise seen from aft",
+              Quantity::angle, "deg", closed(-deg_to_rad(15.0), deg_to_rad(15.0))},
+             f.cant, 0.0);
+  v.optional_quantity({"density",
+                       "plate material density [kg/m^3]: the set's mass from its planform "
+                       "(default: rocket.mass.fin_density)",
+                       Quantity::dimensionless, "", positive(30000.0)},
+                      f.density);
+  v.optional_quantity({"mass", "the whole set's mass (instead of a density; spread over the plates)",
+                       Quantity::mass, "kg", positive(1e5)},
+                      f.mass);
+  v.require(!(f.density && f.mass), "mass", "give the fin set a density or a mass, not both");
 }
 
 const EnumWords<EmptyMassAdjust> kAdjust{
@@ -204,14 +423,6 @@ void describe_state(ConfigVisitor& v, StateConfig& s) {
       {"yaw", "about the other transverse axis", Quantity::inertia, "kg m^2", r, true}, s.yaw);
 }
 
-void describe_wall(ConfigVisitor& v, WallConfig& w) {
-  v.quantity({"thickness", "wall thickness", Quantity::length, "m", positive(0.1)}, w.thickness,
-             std::nullopt);
-  v.quantity(
-      {"density", "material density [kg/m^3]", Quantity::dimensionless, "", positive(30000.0)},
-      w.density, std::nullopt);
-}
-
 void describe_component(ConfigVisitor& v, MassComponentConfig& c) {
   v.text({"name", "what it is"}, c.name, std::nullopt);
   choice(v, {"role", "what it is for the design rules"}, c.role, kRoles, MassRole::equipment);
@@ -231,6 +442,14 @@ void describe_component(ConfigVisitor& v, MassComponentConfig& c) {
                c.inner_diameter, std::nullopt);
     v.require(c.inner_diameter < c.diameter, "inner_diameter", "must be less than diameter");
   });
+  v.optional_quantity({"roll_inertia", "its moment about the rocket axis (instead of its shape's)",
+                       Quantity::inertia, "kg m^2", non_negative(1e6)},
+                      c.roll_inertia);
+  v.optional_quantity({"pitch_inertia",
+                       "its moment about a transverse axis through its CG, yaw alike (instead of "
+                       "its shape's)",
+                       Quantity::inertia, "kg m^2", non_negative(1e6)},
+                      c.pitch_inertia);
 }
 
 void describe_mass(ConfigVisitor& v, MassConfig& m) {
@@ -269,25 +488,121 @@ void describe_mass(ConfigVisitor& v, MassConfig& m) {
                     });
 }
 
+void describe_body_part(ConfigVisitor& v, BodyPartConfig& p) {
+  bool tube = !p.transition, transition = p.transition;
+  v.section({"tube", "a cylindrical body tube"}, Presence::optional, tube, [&] {
+    v.text({"name", "what it is (default: tube and its place)"}, p.name, std::string());
+    v.quantity({"length", "tube length", Quantity::length, "m", positive(50.0)}, p.length,
+               std::nullopt);
+    v.computed_quantity(
+        {"diameter", "outer diameter", Quantity::length, "m", positive(2.0)}, p.fore_diameter,
+        "the diameter before it (the first part must give it)");
+    describe_part_mass(v, p.wall, p.mass);
+  });
+  v.section({"transition", "a conical transition: a shoulder or a boattail"}, Presence::optional,
+            transition, [&] {
+              v.text({"name", "what it is (default: transition and its place)"}, p.name,
+                     std::string());
+              v.quantity({"length", "transition length", Quantity::length, "m", positive(50.0)},
+                         p.length, std::nullopt);
+              v.computed_quantity({"fore_diameter", "diameter at its fore end", Quantity::length,
+                                   "m", positive(2.0)},
+                                  p.fore_diameter, "the diameter before it");
+              v.quantity({"aft_diameter", "diameter at its aft end", Quantity::length, "m",
+                          positive(2.0)},
+                         p.aft_diameter, std::nullopt);
+              describe_part_mass(v, p.wall, p.mass);
+            });
+  if (v.reading()) {
+    v.require(tube != transition, "tube",
+              "each item of body is one part: tube: {length, diameter} or transition: {length, "
+              "aft_diameter}");
+    p.transition = transition;
+  }
+}
+
+void describe_guides(ConfigVisitor& v, RailGuidesConfig& g, bool lug) {
+  v.quantity({"fore", lug ? "the lug's front aft of the nose tip" : "fore button aft of the nose tip",
+              Quantity::length, "m", positive(50.0)},
+             g.fore, std::nullopt);
+  v.quantity({"aft",
+              lug ? "the lug's rear aft of the nose tip: it leaves the rail last"
+                  : "aft button aft of the nose tip: it leaves the rail last",
+              Quantity::length, "m", positive(50.0)},
+             g.aft, std::nullopt);
+  v.require(g.aft > g.fore, "aft", "the aft guide must lie aft of the fore one");
+  if (!lug) {
+    v.optional_quantity({"height", "how far a button stands off the body (for its drag)",
+                         Quantity::length, "m", positive(0.5)},
+                        g.height);
+  }
+  v.optional_quantity({"diameter",
+                       lug ? "the lug's outer diameter (for its drag; absent: no drag)"
+                           : "button diameter (for its drag; absent, with height: no drag)",
+                       Quantity::length, "m", positive(0.5)},
+                      g.diameter);
+  if (!lug) {
+    v.require(g.height.has_value() == g.diameter.has_value(), "diameter",
+              "give both height and diameter of the buttons (for their drag) or neither");
+  }
+}
+
 void describe_rocket(ConfigVisitor& v, RocketConfig& r) {
-  v.quantity({"diameter", "body tube outer diameter (the reference length)", Quantity::length, "m",
-              positive(2.0)},
-             r.diameter, std::nullopt);
-  v.quantity({"length", "nose tip to aft end", Quantity::length, "m", positive(50.0)}, r.length,
-             std::nullopt);
+  list_of(v,
+          {"body",
+           "the general form: the body parts aft of the nose, tubes and conical transitions of "
+           "any diameter, in order (absent: the simple form of diameter, length and boattail)"},
+          r.body, describe_body_part);
+  const bool general = r.general_form();
+  v.when(!general, "rocket.body is not given (the simple form)", [&] {
+    v.quantity({"diameter", "body tube outer diameter (the reference length)", Quantity::length,
+                "m", positive(2.0)},
+               r.diameter, std::nullopt);
+    v.quantity({"length", "nose tip to aft end", Quantity::length, "m", positive(50.0)}, r.length,
+               std::nullopt);
+  });
   v.quantity({"roughness", "surface roughness for skin friction", Quantity::length, "m",
               closed(0.0, 1e-2)},
              r.roughness, 20e-6);
-  required_section(v, {"nose", "the nose cone"}, r.nose, describe_nose);
-  required_section(v, {"fins", "one set of identical flat fins"}, r.fins, describe_fins);
-  bool boattail = r.boattail_length > 0.0;
-  v.section({"boattail", "conical boattail at the aft end"}, Presence::optional, boattail, [&] {
-    v.quantity({"length", "boattail length", Quantity::length, "m", positive(50.0)},
-               r.boattail_length, std::nullopt);
-    v.quantity({"aft_diameter", "diameter at the aft end", Quantity::length, "m", positive(2.0)},
-               r.boattail_aft_diameter, std::nullopt);
+  required_section(v, {"nose", "the nose cone (general form: its base is the first part's fore diameter)"},
+                   r.nose, describe_nose);
+  v.when(!general, "rocket.body is not given (the simple form)", [&] {
+    required_section(v, {"fins", "one set of identical flat fins"}, r.fins, describe_fins);
+    bool boattail = r.boattail_length > 0.0;
+    v.section({"boattail", "conical boattail at the aft end"}, Presence::optional, boattail, [&] {
+      v.quantity({"length", "boattail length", Quantity::length, "m", positive(50.0)},
+                 r.boattail_length, std::nullopt);
+      v.quantity({"aft_diameter", "diameter at the aft end", Quantity::length, "m", positive(2.0)},
+                 r.boattail_aft_diameter, std::nullopt);
+    });
+    if (v.reading() && !boattail) r.boattail_length = r.boattail_aft_diameter = 0.0;
   });
-  if (v.reading() && !boattail) r.boattail_length = r.boattail_aft_diameter = 0.0;
+  v.when(general, "rocket.body is given (the general form)", [&] {
+    std::size_t sets = 1 + r.more_fins.size();
+    v.list(
+        {"fin_sets",
+         "the general form's fin sets, each where its position puts it (the first is the one "
+         "the optimizer sizes)"},
+        sets,
+        [&](std::size_t n) {
+          sets = n;
+          r.more_fins.resize(n > 0 ? n - 1 : 0);
+        },
+        [&](std::size_t i) {
+          FinConfig& f = i == 0 ? r.fins : r.more_fins[i - 1];
+          v.text({"name", "what it is (default: fins, fins 2, ...)"}, f.name, std::string());
+          describe_fins(v, f);
+        });
+    if (v.reading()) {
+      v.require(sets >= 1, "fin_sets", "the general form needs at least one fin set");
+    }
+  });
+  optional_section(v, {"rail_buttons", "two rail buttons (or launch_lug)"}, r.rail_buttons,
+                   [](ConfigVisitor& v, RailGuidesConfig& g) { describe_guides(v, g, false); });
+  optional_section(v, {"launch_lug", "a launch lug (or rail_buttons)"}, r.launch_lug,
+                   [](ConfigVisitor& v, RailGuidesConfig& g) { describe_guides(v, g, true); });
+  v.require(!(r.rail_buttons && r.launch_lug), "launch_lug",
+            "give rail_buttons or launch_lug, not both");
   required_section(v, {"mass", "mass properties: parts, or the given values of the framework"},
                    r.mass, describe_mass);
 }
@@ -446,6 +761,11 @@ void describe_requirements(ConfigVisitor& v, RequirementsConfig& r) {
   v.quantity({"payload_mass", "carried payload (part of the empty mass)", Quantity::mass, "kg",
               non_negative(1e5)},
              r.payload_mass, 0.0);
+  v.optional_quantity({"landing_radius",
+                       "landing area: the Monte Carlo reports P(landing within this distance of "
+                       "the site)",
+                       Quantity::length, "m", positive(1e6)},
+                      r.landing_radius);
 }
 
 void describe_range(ConfigVisitor& v, VariableRange& r, Quantity q, std::string_view unit,
@@ -477,7 +797,7 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o) {
                     });
   v.computed_quantity({"design_wind", "cross wind for the static margin at rail exit",
                        Quantity::speed, "m/s", closed(0.0, 50.0)},
-                      o.design_wind, "wind.speed");
+                      o.design_wind, "the wind's speed at the rail's top");
   v.optional_quantity(
       {"min_rail_exit_speed", "smallest rail-exit speed", Quantity::speed, "m/s", positive(1000.0)},
       o.min_rail_exit_speed);
@@ -503,6 +823,10 @@ void describe_simulation(ConfigVisitor& v, SimulationConfig& s) {
   v.quantity(
       {"output_interval", "spacing of trajectory rows", Quantity::time, "s", closed(1e-4, 100.0)},
       s.output_interval, 0.05);
+  v.flag({"to_landing",
+          "fly on after apogee to landing: the descent under the recovery section's parachutes "
+          "(absent: on the body's drag) in the wind"},
+         s.to_landing, false);
 }
 
 // One distribution; `value` gives the quantity and unit of its parameters.
@@ -635,7 +959,8 @@ void describe(ConfigVisitor& v, Config& c) {
   v.text({"name", "the design's name (in outputs)"}, c.name, std::string("unnamed"));
   required_section(v, {"site", "the launch site"}, c.site, describe_site);
   required_section(v, {"rail", "the launch rail"}, c.rail, describe_rail);
-  defaulted_section(v, {"wind", "constant wind (absent: calm)"}, c.wind, describe_wind);
+  defaulted_section(v, {"wind", "the mean wind and turbulence (absent: calm)"}, c.wind,
+                    describe_wind);
   required_section(v, {"rocket", "the airframe and its mass properties"}, c.rocket,
                    describe_rocket);
   required_section(v,
@@ -645,6 +970,10 @@ void describe(ConfigVisitor& v, Config& c) {
                    c.motor_spec, describe_motor);
   required_section(v, {"aerodynamics", "drag, interference and the 17 tables"}, c.aero,
                    describe_aero);
+  optional_section(v,
+                   {"recovery",
+                    "parachutes and the body's drag during the descent (simulation.to_landing)"},
+                   c.recovery, describe_recovery);
   defaulted_section(v, {"requirements", "what the design must meet"}, c.requirements,
                     describe_requirements);
   defaulted_section(v, {"optimization", "`caliber optimize` and `caliber derive`"}, c.optimization,
@@ -697,6 +1026,8 @@ const std::vector<OverrideReplacement>& override_replacements() {
       {"motor.propellant_mass", {"motor.isp"}},
       {"rocket.fins.sweep_length", {"rocket.fins.sweep_angle"}},
       {"rocket.fins.sweep_angle", {"rocket.fins.sweep_length"}},
+      {"wind.heading", {"wind.from"}},
+      {"wind.from", {"wind.heading"}},
       {"aerodynamics.cd_file", {"aerodynamics.cd"}},
       {"aerodynamics.cd", {"aerodynamics.cd_file"}},
   };
