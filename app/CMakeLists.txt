@@ -1,4 +1,4 @@
-add_executable(caliber main.cpp commands.cpp motors_command.cpp mpi_support.cpp)
+add_executable(caliber main.cpp commands.cpp import_command.cpp motors_command.cpp mpi_support.cpp)
 # Optional MPI (Debian's OpenMPI): `mpirun -np K caliber mc` splits the samples across ranks.
 # MPI is linked first: Ipopt's sequential MUMPS brings a serial stand-in MPI library (libmpiseq) whose
 # MPI_Comm_rank always answers 0, and the first library to define a symbol wins.

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/import_command.hpp"
 #include "app/motors_command.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/io/config_schema.hpp"
@@ -148,6 +149,8 @@ int run(int argc, char** argv) {
   reference_cmd->add_option("--out", reference_out, "write it to FILE instead")->type_name("FILE");
   caliber::cli::MotorsOptions motors;
   CLI::App* motors_cmd = caliber::cli::add_motors_command(app, motors);
+  caliber::cli::ImportOptions import_options;
+  CLI::App* import_cmd = caliber::cli::add_import_command(app, import_options);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -181,6 +184,7 @@ int run(int argc, char** argv) {
     if (*mc_cmd) return caliber::cli::run_mc_command(mc);
     if (*reference_cmd) return caliber::cli::run_config_reference_command(reference_out);
     if (*motors_cmd) return caliber::cli::run_motors_command(motors);
+    if (*import_cmd) return caliber::cli::run_import_command(import_options);
   } catch (const caliber::InputError& e) {
     std::cerr << "caliber: " << e.what() << "\n";
     return kExitUsage;

@@ -50,6 +50,7 @@ add_library(caliber_config
   io/config.cpp
   io/config_schema.cpp
   io/datcom.cpp
+  io/ork_import.cpp
   io/schema_visitors.cpp
   io/yaml_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/example_config.cpp)

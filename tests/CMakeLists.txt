@@ -24,6 +24,7 @@ add_executable(caliber_tests
   test_motor_files.cpp
   test_optimize.cpp
   test_ork.cpp
+  test_ork_import.cpp
   test_report.cpp
   test_schema.cpp
   test_turbulence.cpp

@@ -566,10 +566,14 @@ class Resolver {
                                                       with_unit(r.length, "m") + ")");
       }
     }
-    if (c_.motor_spec.position > r.length + 1e-9) {
+    // A motor may stand out of its mount behind the airframe (OpenRocket's overhang), but its
+    // fore end must be inside the rocket.
+    const double case_length =
+        c_.motor_spec.case_length.value_or(c_.motor_facts.length.value_or(0.0));
+    if (c_.motor_spec.position - case_length > r.length + 1e-9) {
       bad("motor.position", "the motor's aft end (" + with_unit(c_.motor_spec.position, "m") +
-                                ") must not lie behind the rocket's (" + with_unit(r.length, "m") +
-                                ")");
+                                ") lies more than its length (" + with_unit(case_length, "m") +
+                                ") behind the rocket's (" + with_unit(r.length, "m") + ")");
     }
     const double liftoff_mass = model.loaded().mass;
     const double weight = liftoff_mass * c_.site.gravity;
