@@ -25,10 +25,12 @@ add_executable(caliber_tests
   test_optimize.cpp
   test_ork.cpp
   test_ork_import.cpp
+  test_real_flights.cpp
   test_report.cpp
   test_schema.cpp
   test_turbulence.cpp
-  test_units.cpp)
+  test_units.cpp
+  test_weather_config.cpp)
 target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2 pugixml::pugixml)
 # Test data live in the repository: examples/motors holds real RASP curves (ThrustCurve.org
 # data as shipped in OpenRocket's database) and one malformed file.

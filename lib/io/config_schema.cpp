@@ -1026,6 +1026,7 @@ const std::vector<OverrideReplacement>& override_replacements() {
       {"motor.propellant_mass", {"motor.isp"}},
       {"rocket.fins.sweep_length", {"rocket.fins.sweep_angle"}},
       {"rocket.fins.sweep_angle", {"rocket.fins.sweep_length"}},
+      {"wind.file", {"wind.speed", "wind.heading", "wind.from"}},
       {"wind.heading", {"wind.from"}},
       {"wind.from", {"wind.heading"}},
       {"aerodynamics.cd_file", {"aerodynamics.cd"}},
