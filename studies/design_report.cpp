@@ -175,8 +175,12 @@ std::string rocket_profile_svg(const Config& c) {
   const SemiEmpiricalAero aero = aero_model(c);
   const BodyGeometry& b = aero.body();
   const FinGeometry& f = aero.fins();
+  double reach = b.radius;  // the farthest fin tip from the axis
+  for (const FinGeometry& g : aero.fin_sets()) {
+    reach = std::max(reach, b.radius_at(g.root_leading_edge + 0.5 * g.root_chord) + g.span);
+  }
   const double w = 900, scale = (w - 60) / c.rocket.length;
-  const double h = 2 * (b.radius + f.span) * scale + 90, y0 = h / 2;
+  const double h = 2 * reach * scale + 90, y0 = h / 2;
   auto X = [&](double x) { return 30 + x * scale; };
   auto Y = [&](double r) { return y0 - r * scale; };
   std::ostringstream s;
@@ -201,12 +205,33 @@ std::string rocket_profile_svg(const Config& c) {
     if (i % 20 == 0) s << " " << X(b.nose.x[i]) << "," << Y(-b.nose.r[i]);
   }
   s << " Z\"/>\n";
-  for (double side : {1.0, -1.0}) {
-    const double x0 = f.root_leading_edge, r = b.radius_at(x0 + 0.5 * f.root_chord);
-    s << "<polygon fill=\"#9fb8d0\" stroke=\"#234\" points=\"" << X(x0) << "," << Y(side * r) << " "
-      << X(x0 + f.sweep_length) << "," << Y(side * (r + f.span)) << " "
-      << X(x0 + f.sweep_length + f.tip_chord) << "," << Y(side * (r + f.span)) << " "
-      << X(x0 + f.root_chord) << "," << Y(side * r) << "\"/>\n";
+  // Every fin set, its planform traced along the span (trapezoids and ellipses alike).
+  for (const FinGeometry& g : aero.fin_sets()) {
+    const double x0 = g.root_leading_edge, r = b.radius_at(x0 + 0.5 * g.root_chord);
+    for (double side : {1.0, -1.0}) {
+      s << "<polygon fill=\"#9fb8d0\" stroke=\"#234\" points=\"";
+      constexpr int kStations = 24;
+      for (int k = 0; k <= kStations; ++k) {
+        const double y = g.span * k / kStations;
+        s << X(x0 + g.leading_edge(y)) << "," << Y(side * (r + y)) << " ";
+      }
+      for (int k = kStations; k >= 0; --k) {
+        const double y = g.span * k / kStations;
+        s << X(x0 + g.leading_edge(y) + g.chord(y)) << "," << Y(side * (r + y)) << " ";
+      }
+      s << "\"/>\n";
+    }
+  }
+  // The rail guides on the top of the body.
+  if (const RailGuidesConfig* g = c.rocket.guides()) {
+    const double stand = std::max(0.004, c.rocket.launch_lug ? 0.5 * g->diameter.value_or(0.0)
+                                                               : g->height.value_or(0.0));
+    for (double x : c.rocket.rail_buttons ? std::vector<double>{g->fore, g->aft}
+                                          : std::vector<double>{g->fore}) {
+      const double len = c.rocket.launch_lug ? g->aft - g->fore : 0.01;
+      s << "<rect fill=\"#456\" x=\"" << X(x) << "\" y=\"" << Y(b.radius_at(x) + stand)
+        << "\" width=\"" << len * scale << "\" height=\"" << stand * scale << "\"/>\n";
+    }
   }
   auto marker = [&](double x, const char* color, const std::string& label, double dy) {
     s << "<circle cx=\"" << X(x) << "\" cy=\"" << y0 << "\" r=\"7\" fill=\"none\" stroke=\""

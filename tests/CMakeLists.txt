@@ -27,6 +27,7 @@ add_executable(caliber_tests
   test_ork_import.cpp
   test_real_flights.cpp
   test_report.cpp
+  test_rocket_config.cpp
   test_schema.cpp
   test_turbulence.cpp
   test_units.cpp

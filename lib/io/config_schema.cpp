@@ -578,7 +578,8 @@ void describe_rocket(ConfigVisitor& v, RocketConfig& r) {
     if (v.reading() && !boattail) r.boattail_length = r.boattail_aft_diameter = 0.0;
   });
   v.when(general, "rocket.body is given (the general form)", [&] {
-    std::size_t sets = 1 + r.more_fins.size();
+    // Read: as many as the file lists (none when it lists none); otherwise the design's.
+    std::size_t sets = v.reading() ? 0 : 1 + r.more_fins.size();
     v.list(
         {"fin_sets",
          "the general form's fin sets, each where its position puts it (the first is the one "
