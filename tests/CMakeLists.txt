@@ -19,6 +19,7 @@ add_executable(caliber_tests
   test_kml.cpp
   test_landing.cpp
   test_mass.cpp
+  test_mc_landing.cpp
   test_monte_carlo.cpp
   test_motor.cpp
   test_motor_files.cpp

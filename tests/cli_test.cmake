@@ -158,3 +158,18 @@ string(FIND "${html}" "src=\"http" external)
 if(NOT external EQUAL -1)
   message(FATAL_ERROR "report.html refers to an external resource; it must open offline")
 endif()
+
+# The real flights to landing, with their map; an OpenRocket design imported and flown.
+expect_run(0 "landing point along the rail direction" sim ${SOURCE_DIR}/examples/ndrt_2020.yaml --out ndrt)
+foreach(f ndrt/descent.csv ndrt/flight.kml)
+  if(NOT EXISTS "${WORK_DIR}/${f}")
+    message(FATAL_ERROR "caliber sim --out of a flight to landing did not write ${f}")
+  endif()
+endforeach()
+expect_run(0 "wrote imported/printable.yaml" import
+  ${SOURCE_DIR}/tests/data/openrocket/3D_printable_nose_cone_and_fins.ork
+  --config da326836-0959-4c94-bcd5-49dee07235a4 --motor ${SOURCE_DIR}/examples/motors/Estes_A8.eng
+  -o imported/printable.yaml)
+expect_run(0 "landing point" sim imported/printable.yaml)
+expect_run(2 "--motor FILE" import ${SOURCE_DIR}/tests/data/openrocket/3D_printable_nose_cone_and_fins.ork)
+expect_run(2 "stage" import ${SOURCE_DIR}/tests/data/openrocket/Two_stage_high_power_rocket.ork)

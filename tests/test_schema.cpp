@@ -18,6 +18,9 @@ namespace {
 
 const std::string kEverySection =
     std::string(CALIBER_SOURCE_DIR) + "/tests/data/config/every_section.yaml";
+// The general form of the airframe and the weather's other branches.
+const std::string kEverySectionGeneral =
+    std::string(CALIBER_SOURCE_DIR) + "/tests/data/config/every_section_general.yaml";
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -79,23 +82,28 @@ double nudged(double v, const Range& r) {
 
 TEST_CASE("A design file with every section reads, writes and reads back to the same values",
           "[schema]") {
-  const Config a = load_config_file(kEverySection);
-  const std::string yaml = resolved_config_yaml(a);
-  const Config b = load_config_text(yaml, "resolved.yaml", ".");
-  CHECK(b.same_values(a));
-  CHECK(resolved_config_yaml(b) == yaml);
-  // Every key in use is in the written file, so nothing is dropped on the way (the writer that
-  // dropped monte_carlo was why `design` ignored monte_carlo.samples).
-  Config copy = a;
-  const YAML::Node written = YAML::Load(yaml);
-  int checked = 0;
-  for (const SchemaPath& p : schema_paths([&](ConfigVisitor& v) { describe(v, copy); })) {
-    if (!p.active) continue;
-    INFO(p.path);
-    CHECK(document_has(written, p.path));
-    ++checked;
+  for (const std::string& file : {kEverySectionGeneral, kEverySection}) {
+    INFO(file);
+    const Config a = load_config_file(file);
+    const std::string yaml = resolved_config_yaml(a);
+    const Config b = load_config_text(yaml, "resolved.yaml", ".");
+    CHECK(b.same_values(a));
+    CHECK(resolved_config_yaml(b) == yaml);
+    // Every key in use is in the written file, so nothing is dropped on the way (the writer
+    // that dropped monte_carlo was why `design` ignored monte_carlo.samples).
+    Config copy = a;
+    const YAML::Node written = YAML::Load(yaml);
+    int checked = 0;
+    for (const SchemaPath& p : schema_paths([&](ConfigVisitor& v) { describe(v, copy); })) {
+      if (!p.active) continue;
+      INFO(p.path);
+      CHECK(document_has(written, p.path));
+      ++checked;
+    }
+    CHECK(checked > 80);
   }
-  CHECK(checked > 80);
+  const Config a = load_config_file(kEverySection);
+  const Config b = load_config_text(resolved_config_yaml(a), "resolved.yaml", ".");
   REQUIRE(b.monte_carlo.has_value());
   CHECK(b.monte_carlo->samples == 50);
   CHECK(b.monte_carlo->seed == 7);
@@ -107,31 +115,34 @@ TEST_CASE("A design file with every section reads, writes and reads back to the 
 }
 
 TEST_CASE("Every number of the design file survives --set, the writer and the reader", "[schema]") {
-  Config base = load_config_file(kEverySection);
-  int checked = 0;
-  for (const SchemaField& f : config_numbers(base)) {
-    if (!f.active || (f.optional && !f.optional->has_value())) continue;
-    const double v = f.value ? *f.value : **f.optional;
-    const double w = nudged(v, f.info.range);
-    REQUIRE(w != v);
-    INFO(f.path << " = " << format_number(w));
-    // Given in SI with its unit, so that the expected value is exact.
-    const std::string unit(si_unit(f.info.quantity));
-    const std::string text = format_number(w) + (unit.empty() ? "" : " " + unit);
-    Config c = load_config_file(kEverySection, {{f.path, text}});
-    Config back = load_config_text(resolved_config_yaml(c), "resolved.yaml", ".");
-    auto value_in = [&](Config& config) {
-      for (const SchemaField& g : config_numbers(config)) {
-        if (g.path == f.path) return g.value ? *g.value : g.optional->value_or(NAN);
-      }
-      return static_cast<double>(NAN);
-    };
-    CHECK(value_in(c) == w);
-    CHECK(value_in(back) == w);
-    CHECK(back.same_values(c));
-    ++checked;
+  for (const std::string& file : {kEverySectionGeneral, kEverySection}) {
+    INFO(file);
+    Config base = load_config_file(file);
+    int checked = 0;
+    for (const SchemaField& f : config_numbers(base)) {
+      if (!f.active || (f.optional && !f.optional->has_value())) continue;
+      const double v = f.value ? *f.value : **f.optional;
+      const double w = nudged(v, f.info.range);
+      REQUIRE(w != v);
+      INFO(f.path << " = " << format_number(w));
+      // Given in SI with its unit, so that the expected value is exact.
+      const std::string unit(si_unit(f.info.quantity));
+      const std::string text = format_number(w) + (unit.empty() ? "" : " " + unit);
+      Config c = load_config_file(file, {{f.path, text}});
+      Config back = load_config_text(resolved_config_yaml(c), "resolved.yaml", ".");
+      auto value_in = [&](Config& config) {
+        for (const SchemaField& g : config_numbers(config)) {
+          if (g.path == f.path) return g.value ? *g.value : g.optional->value_or(NAN);
+        }
+        return static_cast<double>(NAN);
+      };
+      CHECK(value_in(c) == w);
+      CHECK(value_in(back) == w);
+      CHECK(back.same_values(c));
+      ++checked;
+    }
+    CHECK(checked > 50);
   }
-  CHECK(checked > 50);
 }
 
 TEST_CASE("Overrides (--set) take lists and list items", "[schema]") {

@@ -257,7 +257,8 @@ class Resolver {
           p.fore_diameter = before;
         }
         if (!p.transition) p.aft_diameter = p.fore_diameter;
-        if (i > 0 && std::abs(p.fore_diameter - before) > 1e-3 * before) {
+        // Joints within 1 % (a nose a little narrower than its tube, as drawn) are joints.
+        if (i > 0 && std::abs(p.fore_diameter - before) > 1e-2 * before) {
           bad(path + (p.transition ? ".fore_diameter" : ".diameter"),
               "a step from " + with_unit(before, "m") + " to " + with_unit(p.fore_diameter, "m") +
                   " at " + with_unit(x, "m") +

@@ -1,13 +1,26 @@
 # Every section and optional key of the design file at once (schema round-trip test).
 name: "every section: quotes ' and \" survive"
-site: {altitude: 1305.1 m, temperature_offset: 7 K, gravity: 9.80 m/s^2}
-rail: {length: 18 ft, elevation: 84 deg, friction: 0.4}
-wind: {speed: 3 m/s, heading: 45 deg}
+site:
+  altitude: 1305.1 m
+  temperature_offset: 7 K
+  gravity: 9.80 m/s^2
+  latitude: 38.98 deg
+  longitude: -110.16 deg
+  atmosphere: {file: ../atmosphere/isa_profile.csv}
+rail: {length: 18 ft, elevation: 84 deg, friction: 0.4, azimuth: 350 deg}
+wind:
+  model: power-law
+  speed: 3 m/s
+  heading: 45 deg
+  reference_height: 6 m
+  exponent: 0.14
+  top: 2000 m
+  turbulence: {model: von-karman, intensity: 1.2 m/s, top: 3000 m}
 rocket:
   diameter: 6 in
   length: 2.6 m
   roughness: 60 um
-  nose: {shape: power, length: 0.6 m, parameter: 0.6}
+  nose: {shape: power, length: 0.6 m, parameter: 0.6, mass: 0.9 kg}
   fins:
     shape: trapezoidal
     count: 4
@@ -18,7 +31,9 @@ rocket:
     thickness: 4 mm
     edges: airfoil
     position: 2.2 m
+    cant: 0.5 deg
   boattail: {length: 0.08 m, aft_diameter: 0.12 m}
+  rail_buttons: {fore: 1.2 m, aft: 2.1 m, height: 9 mm, diameter: 11 mm}
   mass:
     empty: 24 kg
     adjust: ballast
@@ -27,7 +42,7 @@ rocket:
     fin_density: 1850
     components:
       - {name: payload, role: payload, mass: 4 kg, shape: cylinder, position: 0.6 m, length: 0.3 m, diameter: 10 cm}
-      - {name: recovery, mass: 1.5 kg, shape: point, position: 1.1 m}
+      - {name: recovery, mass: 1.5 kg, shape: point, position: 1.1 m, roll_inertia: 0.002 kg m^2, pitch_inertia: 0.01 kg m^2}
       - {name: motor mount, role: structure, mass: 0.8 kg, shape: hollow-cylinder, position: 1.6 m, length: 0.9 m, diameter: 10 cm, inner_diameter: 9.8 cm}
       - {name: coupler, role: structure, mass: 0.4 kg, shape: tube, position: 1.3 m, length: 0.2 m, diameter: 14.5 cm}
     cg: {empty: 1.5 m}
@@ -47,7 +62,13 @@ aerodynamics:
   interference: classical-barrowman
   moment_reference: 1.4 m
   grid: {alpha_points: 9, alpha_max: 16 deg, beta_points: 5, beta_max: 12 deg, mach: [0.1, 0.4, 0.7]}
+recovery:
+  body: {attitude_factor: 30}
+  parachutes:
+    - {name: drogue, cd_area: 0.5 m^2, deploy: delay, delay: 1 s, opening_time: 0.5 s, inflation_exponent: 2, released_by: main}
+    - {name: main, cd_area: 120 ft^2, deploy: altitude, altitude: 1500 ft, opening_time: 1.5 s, inflation_exponent: 6}
 requirements:
+  landing_radius: 2 km
   apogee: 10000 ft
   apogee_tolerance: 300 ft
   static_margin_min: 1.5
@@ -63,7 +84,7 @@ optimization:
   min_rail_exit_speed: 25 m/s
   max_mach: 0.85
   max_acceleration: 12 g
-simulation: {model: 6dof, integrator: dopri, step: 0.005 s, tolerance: 1e-9, max_time: 200 s, output_interval: 0.1 s}
+simulation: {model: 6dof, integrator: dopri, step: 0.005 s, tolerance: 1e-9, max_time: 200 s, output_interval: 0.1 s, to_landing: true}
 monte_carlo:
   name: "every distribution"
   samples: 50
