@@ -9,11 +9,11 @@ class App;
 namespace caliber::cli {
 
 struct ImportOptions {
-  std::string ork;               ///< the .ork file
-  std::string out;               ///< -o FILE.yaml; empty: the design on stdout
-  bool sustainer_only = false;   ///< --sustainer-only: a multi-stage design's top stage alone
-  std::string config_id;         ///< --config ID: the flight configuration (default: OpenRocket's)
-  std::string motor;             ///< --motor FILE: the motor's thrust curve
+  std::string ork;              ///< the .ork file
+  std::string out;              ///< -o FILE.yaml; empty: the design on stdout
+  bool sustainer_only = false;  ///< --sustainer-only: a multi-stage design's top stage alone
+  std::string config_id;        ///< --config ID: the flight configuration (default: OpenRocket's)
+  std::string motor;            ///< --motor FILE: the motor's thrust curve
 };
 
 /// Declares the `import` subcommand and its options on the front end.

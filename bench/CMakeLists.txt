@@ -5,6 +5,7 @@ add_executable(caliber_bench
   bench_environment.cpp
   bench_flight2d.cpp
   bench_flight6d.cpp
+  bench_landing.cpp
   bench_monte_carlo.cpp
   bench_optimize.cpp)
 target_link_libraries(caliber_bench PRIVATE caliber_optimize benchmark::benchmark)

@@ -68,9 +68,9 @@ struct Flight2DOutput {
 double rail_crosswind(const WindModel* wind, double rail_top_height);
 
 /// Flies the point mass from lift-off to apogee, and on to landing with options.to_landing
-/// (the descent in the vehicle's wind from the apogee downrange). Throws SimulationError (in words) when the
-/// flight cannot be completed: the rocket never leaves the rail, apogee is not reached within
-/// the time limit, it leaves the atmosphere model, or the state stops being finite.
+/// (the descent in the vehicle's wind from the apogee downrange). Throws SimulationError (in words)
+/// when the flight cannot be completed: the rocket never leaves the rail, apogee is not reached
+/// within the time limit, it leaves the atmosphere model, or the state stops being finite.
 Flight2DOutput fly_2dof(const PointMassVehicle& vehicle, const Flight2DOptions& options);
 
 /// Convenience: the configured design with the configured integrator.

@@ -395,9 +395,8 @@ RigidBodyVehicle RigidBodyVehicle::from_config(const Config& c) {
   v.wind = c.wind_model();
   v.launch = LaunchConditions::from_config(c);
   // The body's drag in the descent: the configured power-off C_D(Mach), or the build-up's.
-  const DragCurve body = c.aero.drag_source == DragSource::build_up
-                             ? aero_model(c).drag_curve()
-                             : c.aero.drag;
+  const DragCurve body =
+      c.aero.drag_source == DragSource::build_up ? aero_model(c).drag_curve() : c.aero.drag;
   v.recovery = recovery_from_config(c, std::make_shared<const DragCurve>(body));
   return v;
 }

@@ -10,7 +10,6 @@
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/config_schema.hpp"
-#include "lib/io/config_schema.hpp"
 
 namespace caliber {
 namespace {
@@ -189,10 +188,9 @@ namespace {
 // The sample's recovery: the body's drag follows a sampled C_D (the build-up's stays).
 std::shared_ptr<const RecoverySystem> sample_recovery(const Config& c,
                                                       const RecoverySystem* nominal) {
-  std::shared_ptr<const DragCurve> body =
-      c.aero.drag_source == DragSource::build_up && nominal
-          ? nominal->body.curve
-          : std::make_shared<const DragCurve>(c.aero.drag);
+  std::shared_ptr<const DragCurve> body = c.aero.drag_source == DragSource::build_up && nominal
+                                              ? nominal->body.curve
+                                              : std::make_shared<const DragCurve>(c.aero.drag);
   return recovery_from_config(c, std::move(body));
 }
 

@@ -105,7 +105,7 @@ class MonteCarloRunner {
   Flight6DOptions options6_;
   Flight2DOptions options2_;
   std::shared_ptr<const TurbulenceModel> turbulence_;  // built once per run (wind.turbulence)
-  std::vector<double> nominal_;  // the design's value of each parameter
+  std::vector<double> nominal_;                        // the design's value of each parameter
   std::vector<std::string> input_names_, input_units_;
   std::vector<double> input_factors_;
 };

@@ -224,8 +224,8 @@ std::string rocket_profile_svg(const Config& c) {
   }
   // The rail guides on the top of the body.
   if (const RailGuidesConfig* g = c.rocket.guides()) {
-    const double stand = std::max(0.004, c.rocket.launch_lug ? 0.5 * g->diameter.value_or(0.0)
-                                                               : g->height.value_or(0.0));
+    const double stand = std::max(
+        0.004, c.rocket.launch_lug ? 0.5 * g->diameter.value_or(0.0) : g->height.value_or(0.0));
     for (double x : c.rocket.rail_buttons ? std::vector<double>{g->fore, g->aft}
                                           : std::vector<double>{g->fore}) {
       const double len = c.rocket.launch_lug ? g->aft - g->fore : 0.01;

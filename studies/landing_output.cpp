@@ -24,8 +24,7 @@ std::vector<OutputRow> descent_rows(const DescentResult& d, const Config& design
       {"drift_m", "drift from apogee to landing", d.drift, "m"},
   };
   const std::vector<ParachuteConfig> none;
-  const std::vector<ParachuteConfig>& chutes =
-      design.recovery ? design.recovery->parachutes : none;
+  const std::vector<ParachuteConfig>& chutes = design.recovery ? design.recovery->parachutes : none;
   for (std::size_t i = 0; i < d.deployments.size() && i < chutes.size(); ++i) {
     const DeploymentResult& p = d.deployments[i];
     const std::string& n = chutes[i].name;
@@ -35,7 +34,8 @@ std::vector<OutputRow> descent_rows(const DescentResult& d, const Config& design
     }
     rows.push_back({n + "_deployment_time_s", n + ": deployment time", p.time, "s"});
     rows.push_back({n + "_deployment_altitude_m", n + ": deployment altitude", p.altitude, "m"});
-    rows.push_back({n + "_peak_load_factor", n + ": opening load / weight", p.peak_load_factor, ""});
+    rows.push_back(
+        {n + "_peak_load_factor", n + ": opening load / weight", p.peak_load_factor, ""});
     rows.push_back(
         {n + "_descent_rate_mps", n + ": descent rate under it", p.descent_rate_end, "m/s"});
   }

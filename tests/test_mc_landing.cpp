@@ -54,7 +54,8 @@ TEST_CASE("Monte Carlo samples fly to landing, with turbulence per sample", "[mc
     REQUIRE(one[i].ok);
     // The same sample on any thread: bit for bit, turbulence included.
     CHECK(std::memcmp(one[i].outputs.data(), two[i].outputs.data(), sizeof(one[i].outputs)) == 0);
-    for (int k = kFirstLandingOutput; k < kMcOutputCount; ++k) CHECK(std::isfinite(one[i].outputs[k]));
+    for (int k = kFirstLandingOutput; k < kMcOutputCount; ++k)
+      CHECK(std::isfinite(one[i].outputs[k]));
     CHECK(one[i].outputs[kLandingTime] > one[i].outputs[kApogeeTime]);
     points.push_back({one[i].outputs[kLandingDownrange], one[i].outputs[kLandingCrossrange]});
   }
@@ -64,8 +65,9 @@ TEST_CASE("Monte Carlo samples fly to landing, with turbulence per sample", "[mc
   for (std::size_t i = 0; i < mean.size(); ++i) {
     REQUIRE(mean[i].ok);
     CHECK(mean[i].inputs == one[i].inputs);
-    const double d = std::hypot(mean[i].outputs[kLandingDownrange] - one[i].outputs[kLandingDownrange],
-                                mean[i].outputs[kLandingCrossrange] - one[i].outputs[kLandingCrossrange]);
+    const double d =
+        std::hypot(mean[i].outputs[kLandingDownrange] - one[i].outputs[kLandingDownrange],
+                   mean[i].outputs[kLandingCrossrange] - one[i].outputs[kLandingCrossrange]);
     moved += d > 1.0;
   }
   CHECK(moved == 12);

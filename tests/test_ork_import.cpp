@@ -40,7 +40,7 @@ const OrkSimulation& simulation(const OrkDesign& d, const std::string& name) {
 }
 
 constexpr const char* kA8 = "da326836-0959-4c94-bcd5-49dee07235a4";  // Simulation 1
-constexpr const char* kC6 = "e1dc7488-77c0-403a-b54f-c01db07aba2f";   // Simulation 4
+constexpr const char* kC6 = "e1dc7488-77c0-403a-b54f-c01db07aba2f";  // Simulation 4
 
 }  // namespace
 

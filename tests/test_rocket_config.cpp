@@ -76,12 +76,13 @@ TEST_CASE("The simple form and the general form of one rocket fly the same", "[r
   CHECK(a == b);
   CHECK(fly_2dof(gen).result.apogee == Approx(fly_2dof(simple).result.apogee).epsilon(1e-12));
   // A boattail of the simple form is a transition of the general form.
-  const Config tail = load_example_config(
-      {{"rocket.boattail", "{length: 0.1 m, aft_diameter: 0.1 m}"}});
+  const Config tail =
+      load_example_config({{"rocket.boattail", "{length: 0.1 m, aft_diameter: 0.1 m}"}});
   const Config tail_gen = general({{"rocket.body[0].tube.length", "2.026"},
-                                   {"rocket.body", "[{tube: {length: 2.026 m, diameter: 5 in}}, "
-                                                   "{transition: {length: 0.1 m, aft_diameter: "
-                                                   "0.1 m}}]"}});
+                                   {"rocket.body",
+                                    "[{tube: {length: 2.026 m, diameter: 5 in}}, "
+                                    "{transition: {length: 0.1 m, aft_diameter: "
+                                    "0.1 m}}]"}});
   CHECK(tail_gen.rocket.boattail_length == Approx(0.1).epsilon(1e-12));
   const SemiEmpiricalAero x = aero_model(tail), y = aero_model(tail_gen);
   CHECK(y.x_cp(0.0, 0.3) == Approx(x.x_cp(0.0, 0.3)).epsilon(1e-12));
@@ -126,7 +127,8 @@ TEST_CASE("The rail travel follows the aft rail guide", "[rocket-config]") {
   // Without guides the rail's length is the travel, as before.
   CHECK(load_example_config().rail_travel() == 5.48);
   // A shorter travel leaves the rail slower.
-  CHECK(fly_2dof(c).result.rail_exit_speed < fly_2dof(load_example_config()).result.rail_exit_speed);
+  CHECK(fly_2dof(c).result.rail_exit_speed <
+        fly_2dof(load_example_config()).result.rail_exit_speed);
   // Buttons with a size add their drag to the build-up (and only then).
   const auto guides = [](const Config& x) { return aero_model(x).drag(0.3, false).guides; };
   CHECK(guides(c) == 0.0);
@@ -140,9 +142,10 @@ TEST_CASE("Each part's wall or mass goes into the mass model", "[rocket-config]"
   // the nose given its mass; a fin set given its mass.
   const Config c = general({{"rocket.mass.empty", "30 kg"},
                             {"rocket.nose.mass", "1.2 kg"},
-                            {"rocket.body", "[{tube: {length: 1.926 m, diameter: 5 in, wall: "
-                                            "{thickness: 2 mm, density: 1850}}}, {transition: "
-                                            "{length: 0.2 m, aft_diameter: 0.1 m, mass: 0.4 kg}}]"},
+                            {"rocket.body",
+                             "[{tube: {length: 1.926 m, diameter: 5 in, wall: "
+                             "{thickness: 2 mm, density: 1850}}}, {transition: "
+                             "{length: 0.2 m, aft_diameter: 0.1 m, mass: 0.4 kg}}]"},
                             {"rocket.fin_sets[0].mass", "0.9 kg"}});
   const MassModelParameters p = c.mass_parameters();
   double nose = NAN, tube = NAN, transition = NAN;
@@ -173,24 +176,28 @@ TEST_CASE("Airframes that cannot be are errors in words", "[rocket-config]") {
              Catch::Contains("rocket.body[0].tube.diameter") &&
                  Catch::Contains("the first body part gives the diameter"));
   // A step in diameter.
-  CHECK_THAT(error_of(g, {{"rocket.body", "[{tube: {length: 1 m, diameter: 5 in}}, {tube: "
-                                          "{length: 1.126 m, diameter: 4 in}}]"}}),
+  CHECK_THAT(error_of(g, {{"rocket.body",
+                           "[{tube: {length: 1 m, diameter: 5 in}}, {tube: "
+                           "{length: 1.126 m, diameter: 4 in}}]"}}),
              Catch::Contains("rocket.body[1].tube.diameter") && Catch::Contains("a step from") &&
                  Catch::Contains("with a transition"));
   // A part that is both or neither.
-  CHECK_THAT(error_of(g, {{"rocket.body", "[{tube: {length: 1 m, diameter: 5 in}, transition: "
-                                          "{length: 1 m, aft_diameter: 4 in}}]"}}),
+  CHECK_THAT(error_of(g, {{"rocket.body",
+                           "[{tube: {length: 1 m, diameter: 5 in}, transition: "
+                           "{length: 1 m, aft_diameter: 4 in}}]"}}),
              Catch::Contains("rocket.body[0].tube") && Catch::Contains("one part"));
   // No fin set, fins off the body.
   CHECK_THAT(error_of(g, {{"rocket.fin_sets", "[]"}}),
              Catch::Contains("needs at least one fin set"));
-  CHECK_THAT(error_of(g, {{"rocket.fin_sets[0].position", "2.2 m"}}),
-             Catch::Contains("rocket.fin_sets[0].position") && Catch::Contains("must lie on the body"));
+  CHECK_THAT(
+      error_of(g, {{"rocket.fin_sets[0].position", "2.2 m"}}),
+      Catch::Contains("rocket.fin_sets[0].position") && Catch::Contains("must lie on the body"));
   // Guides behind the rocket, or a rail shorter than the guide's distance from the aft end.
   CHECK_THAT(error_of(g, {{"rocket.rail_buttons", "{fore: 1 m, aft: 2.5 m}"}}),
              Catch::Contains("rocket.rail_buttons.aft") && Catch::Contains("behind the rocket"));
-  CHECK_THAT(error_of(g, {{"rocket.rail_buttons", "{fore: 0.5 m, aft: 1 m}"}, {"rail.length", "1 m"}}),
-             Catch::Contains("rail.length") && Catch::Contains("free before it moves"));
+  CHECK_THAT(
+      error_of(g, {{"rocket.rail_buttons", "{fore: 0.5 m, aft: 1 m}"}, {"rail.length", "1 m"}}),
+      Catch::Contains("rail.length") && Catch::Contains("free before it moves"));
   CHECK_THAT(error_of(g, {{"rocket.rail_buttons", "{fore: 1 m, aft: 2 m}"},
                           {"rocket.launch_lug", "{fore: 1 m, aft: 1.1 m}"}}),
              Catch::Contains("not both"));

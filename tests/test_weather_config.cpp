@@ -104,12 +104,12 @@ TEST_CASE("A descent drifts in a linear wind profile as the quasi-steady closed 
   // relaxes to w(H) within about tau; and in the shear the rocket keeps tau b v_d more than
   // the local wind over the descent time, b tau H. The tolerance is twice their sum at the
   // largest tau, v_d(H) / g, plus 0.1 % for the slow change of v_d with height.
-  const Config c = load_example_config(
-      {{"rail.azimuth", "90"},
-       {"wind.model", "profile"},
-       {"wind.file", kData + "linear_wind.csv"},
-       {"simulation.to_landing", "true"},
-       {"recovery.parachutes", "[{name: main, cd_area: 10 m^2}]"}});
+  const Config c =
+      load_example_config({{"rail.azimuth", "90"},
+                           {"wind.model", "profile"},
+                           {"wind.file", kData + "linear_wind.csv"},
+                           {"simulation.to_landing", "true"},
+                           {"recovery.parachutes", "[{name: main, cd_area: 10 m^2}]"}});
   const Flight2DOutput f = fly_2dof(c);
   REQUIRE(f.descent);
   const double a = 2.0, b = 0.01;
@@ -140,20 +140,20 @@ TEST_CASE("A descent drifts in a linear wind profile as the quasi-steady closed 
   CHECK(std::abs(f.descent->landing_point.y()) < 1e-6);
   // The same wind without its shear (a = 2 m/s everywhere) lands far closer: the profile, not
   // the surface wind, sets the drift.
-  const Config calm_top = load_example_config({{"rail.azimuth", "90"},
-                                               {"wind.speed", "2"},
-                                               {"wind.from", "270"},
-                                               {"simulation.to_landing", "true"},
-                                               {"recovery.parachutes",
-                                                "[{name: main, cd_area: 10 m^2}]"}});
+  const Config calm_top =
+      load_example_config({{"rail.azimuth", "90"},
+                           {"wind.speed", "2"},
+                           {"wind.from", "270"},
+                           {"simulation.to_landing", "true"},
+                           {"recovery.parachutes", "[{name: main, cd_area: 10 m^2}]"}});
   CHECK(fly_2dof(calm_top).descent->landing_point.x() < 0.5 * f.descent->landing_point.x());
 }
 
 TEST_CASE("Wind directions and laws of the design file", "[weather-config]") {
   // From 213 deg (north-north-east... a south-south-west wind blowing toward 33 deg) with the
   // rail pointing to 45 deg: in the launch frame it blows 12 deg to the left of X.
-  const Config c = load_example_config({{"rail.azimuth", "45"}, {"wind.from", "213"},
-                                        {"wind.speed", "4"}});
+  const Config c =
+      load_example_config({{"rail.azimuth", "45"}, {"wind.from", "213"}, {"wind.speed", "4"}});
   const Eigen::Vector3d w = c.wind_model()->velocity(50.0);
   CHECK(std::atan2(w.y(), w.x()) == Approx(deg_to_rad(-12.0)).epsilon(1e-12));
   CHECK(w.norm() == Approx(4.0).epsilon(1e-12));
@@ -181,16 +181,18 @@ TEST_CASE("Weather keys that do not fit are errors in words", "[weather-config]"
              Catch::Contains("wind.from") && Catch::Contains("needs rail.azimuth"));
   CHECK_THAT(error_of({{"wind.from", "200"}, {"wind.heading", "10"}, {"rail.azimuth", "0"}}),
              Catch::Contains("give one of heading"));
-  CHECK_THAT(error_of({{"wind.exponent", "0.2"}}),
-             Catch::Contains("wind.exponent") && Catch::Contains("only used when model is power-law"));
+  CHECK_THAT(
+      error_of({{"wind.exponent", "0.2"}}),
+      Catch::Contains("wind.exponent") && Catch::Contains("only used when model is power-law"));
   CHECK_THAT(error_of({{"wind.model", "power-law"}}),
              Catch::Contains("wind.exponent") && Catch::Contains("missing"));
-  CHECK_THAT(error_of({{"wind.model", "profile"}, {"rail.azimuth", "0"},
+  CHECK_THAT(error_of({{"wind.model", "profile"},
+                       {"rail.azimuth", "0"},
                        {"wind.file", kData + "isa_profile.csv"}}),
              Catch::Contains("wind.file") && Catch::Contains("has no wind speed and direction"));
-  CHECK_THAT(error_of({{"site.atmosphere.file", kData + "linear_wind.csv"}}),
-             Catch::Contains("site.atmosphere.file") &&
-                 Catch::Contains("has no temperature or pressure"));
+  CHECK_THAT(
+      error_of({{"site.atmosphere.file", kData + "linear_wind.csv"}}),
+      Catch::Contains("site.atmosphere.file") && Catch::Contains("has no temperature or pressure"));
   CHECK_THAT(error_of({{"wind.model", "profile"}, {"wind.file", kData + "linear_wind.csv"}}),
              Catch::Contains("needs rail.azimuth"));
   CHECK_THAT(error_of({{"site.latitude", "40"}}),

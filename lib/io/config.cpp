@@ -243,8 +243,8 @@ class Resolver {
       double before = kNaN, x = r.nose.length, last_tube_end = r.nose.length, largest = 0.0;
       for (std::size_t i = 0; i < r.body.size(); ++i) {
         BodyPartConfig& p = r.body[i];
-        const std::string path = "rocket.body[" + std::to_string(i) + "]." +
-                                 (p.transition ? "transition" : "tube");
+        const std::string path =
+            "rocket.body[" + std::to_string(i) + "]." + (p.transition ? "transition" : "tube");
         if (p.name.empty()) {
           p.name = std::string(p.transition ? "transition " : "tube ") + std::to_string(i + 1);
         }
@@ -321,7 +321,8 @@ class Resolver {
           "place the wind in the launch frame");
     }
     if (site.latitude && !azimuth) {
-      bad("site.latitude", "a map of the flight needs rail.azimuth (the rail's direction from north)");
+      bad("site.latitude",
+          "a map of the flight needs rail.azimuth (the rail's direction from north)");
     }
     if (w.model == WindModelKind::profile) {
       load(w.profile, "wind.file");
@@ -691,7 +692,7 @@ MassModelParameters Config::mass_parameters() const {
       mass = area * wall->thickness * wall->density;
     }
     p.components.push_back(s.is_tube() ? thin_tube({s.name}, mass, x0, s.length, r0)
-                                        : conical_shell({s.name}, mass, x0, s.length, r0, r1));
+                                       : conical_shell({s.name}, mass, x0, s.length, r0, r1));
   }
   // Fin sets from their planform: the set's own density or mass, else mass.fin_density.
   for (std::size_t i = 0; i < a.fin_sets.size(); ++i) {

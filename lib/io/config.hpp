@@ -120,8 +120,8 @@ struct WallConfig {
 
 struct NoseConfig {
   NoseShape shape = NoseShape::ogive;
-  double length = 0.0;     ///< [m]
-  double parameter = 0.0;  ///< shape parameter where the shape has one (see NoseShape)
+  double length = 0.0;             ///< [m]
+  double parameter = 0.0;          ///< shape parameter where the shape has one (see NoseShape)
   std::optional<WallConfig> wall;  ///< its shell's wall (default: rocket.mass.walls.nose)
   std::optional<double> mass;      ///< [kg] its shell's mass instead of a wall
   bool operator==(const NoseConfig&) const = default;
@@ -139,9 +139,9 @@ struct FinConfig : FinSet {
 struct BodyPartConfig {
   bool transition = false;
   std::string name;
-  double length = 0.0;         ///< [m]
-  double fore_diameter = 0.0;  ///< [m] a tube's diameter; default: the diameter before it
-  double aft_diameter = 0.0;   ///< [m] a transition's (a tube's: its diameter)
+  double length = 0.0;             ///< [m]
+  double fore_diameter = 0.0;      ///< [m] a tube's diameter; default: the diameter before it
+  double aft_diameter = 0.0;       ///< [m] a transition's (a tube's: its diameter)
   std::optional<WallConfig> wall;  ///< its shell's wall (default: rocket.mass.walls.body)
   std::optional<double> mass;      ///< [kg] its shell's mass instead of a wall
   bool operator==(const BodyPartConfig&) const = default;
@@ -150,8 +150,8 @@ struct BodyPartConfig {
 /// Rail buttons or a launch lug: the aft one sets the rail travel; with their size they add
 /// their drag.
 struct RailGuidesConfig {
-  double fore = 0.0;            ///< [m] fore button (lug front) aft of the nose tip
-  double aft = 0.0;             ///< [m] aft button (lug rear) aft of the nose tip
+  double fore = 0.0;               ///< [m] fore button (lug front) aft of the nose tip
+  double aft = 0.0;                ///< [m] aft button (lug rear) aft of the nose tip
   std::optional<double> height;    ///< [m] how far a button stands off the body
   std::optional<double> diameter;  ///< [m] button (or lug) outer diameter
   bool operator==(const RailGuidesConfig&) const = default;
@@ -166,12 +166,13 @@ struct MassComponentConfig {
   MassRole role = MassRole::equipment;
   double mass = 0.0;  ///< [kg]
   ComponentShape shape = ComponentShape::point;
-  double position = 0.0;        ///< [m] fore end aft of the nose tip (point: its CG)
-  double length = 0.0;          ///< [m] (not for points)
-  double diameter = 0.0;        ///< [m] outer (not for points)
-  double inner_diameter = 0.0;  ///< [m] hollow cylinder only
-  std::optional<double> roll_inertia;   ///< [kg m^2] about its CG, instead of its shape's
-  std::optional<double> pitch_inertia;  ///< [kg m^2] about its CG (yaw alike), instead of its shape's
+  double position = 0.0;               ///< [m] fore end aft of the nose tip (point: its CG)
+  double length = 0.0;                 ///< [m] (not for points)
+  double diameter = 0.0;               ///< [m] outer (not for points)
+  double inner_diameter = 0.0;         ///< [m] hollow cylinder only
+  std::optional<double> roll_inertia;  ///< [kg m^2] about its CG, instead of its shape's
+  std::optional<double>
+      pitch_inertia;  ///< [kg m^2] about its CG (yaw alike), instead of its shape's
   bool operator==(const MassComponentConfig&) const = default;
 };
 
@@ -207,7 +208,7 @@ struct RocketConfig {
   double diameter = 0.0;  ///< [m] body outer diameter, the reference length
   double length = 0.0;    ///< [m] nose tip to aft end
   NoseConfig nose;
-  FinConfig fins;  ///< the first fin set: the one the optimizer sizes
+  FinConfig fins;                      ///< the first fin set: the one the optimizer sizes
   double boattail_length = 0.0;        ///< [m] 0 = none (general form: aft of the last tube)
   double boattail_aft_diameter = 0.0;  ///< [m] (general form: the aft diameter)
   std::vector<BodyPartConfig> body;    ///< the general form's body parts (empty: simple form)
@@ -300,11 +301,11 @@ struct AeroConfig {
 };
 
 struct RequirementsConfig {
-  double apogee = 3000.0;           ///< [m] above the site
-  double apogee_tolerance = 100.0;  ///< [m]
-  double static_margin_min = 1.0;   ///< [calibers]
-  double static_margin_max = 2.0;   ///< [calibers]
-  double payload_mass = 0.0;        ///< [kg]
+  double apogee = 3000.0;                ///< [m] above the site
+  double apogee_tolerance = 100.0;       ///< [m]
+  double static_margin_min = 1.0;        ///< [calibers]
+  double static_margin_max = 2.0;        ///< [calibers]
+  double payload_mass = 0.0;             ///< [kg]
   std::optional<double> landing_radius;  ///< [m] P(landing within it of the site) is reported
   bool operator==(const RequirementsConfig&) const = default;
 };

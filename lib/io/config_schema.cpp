@@ -178,10 +178,10 @@ void describe_wind(ConfigVisitor& v, WindConfig& w) {
          WindModelKind::constant);
   const bool law = w.model != WindModelKind::profile;
   v.when(law, "model is not profile", [&] {
-    v.quantity({"speed",
-                "wind parallel to the ground (power-law, logarithmic: at reference_height)",
-                Quantity::speed, "m/s", closed(0.0, 100.0), true},
-               w.speed, 0.0);
+    v.quantity(
+        {"speed", "wind parallel to the ground (power-law, logarithmic: at reference_height)",
+         Quantity::speed, "m/s", closed(0.0, 100.0), true},
+        w.speed, 0.0);
     const FieldInfo heading_info{
         "heading",
         "direction it blows toward, from the rail's direction; 90 deg = to the right (or from)",
@@ -247,8 +247,8 @@ void describe_wind(ConfigVisitor& v, WindConfig& w) {
 
 void describe_parachute(ConfigVisitor& v, ParachuteConfig& p) {
   v.text({"name", "unique name (released_by refers to it)"}, p.name, std::nullopt);
-  v.quantity({"cd_area", "C_D times the canopy's reference area, fully open", Quantity::area,
-              "m^2", positive(1e4), true},
+  v.quantity({"cd_area", "C_D times the canopy's reference area, fully open", Quantity::area, "m^2",
+              positive(1e4), true},
              p.cd_area, std::nullopt);
   choice(v, {"deploy", "what brings it out"}, p.deploy, kDeployEvents, DeployEvent::apogee);
   v.when(p.deploy == DeployEvent::delay, "deploy is delay", [&] {
@@ -389,9 +389,10 @@ void describe_fins(ConfigVisitor& v, FinConfig& f) {
                        "(default: rocket.mass.fin_density)",
                        Quantity::dimensionless, "", positive(30000.0)},
                       f.density);
-  v.optional_quantity({"mass", "the whole set's mass (instead of a density; spread over the plates)",
-                       Quantity::mass, "kg", positive(1e5)},
-                      f.mass);
+  v.optional_quantity(
+      {"mass", "the whole set's mass (instead of a density; spread over the plates)",
+       Quantity::mass, "kg", positive(1e5)},
+      f.mass);
   v.require(!(f.density && f.mass), "mass", "give the fin set a density or a mass, not both");
 }
 
@@ -494,25 +495,24 @@ void describe_body_part(ConfigVisitor& v, BodyPartConfig& p) {
     v.text({"name", "what it is (default: tube and its place)"}, p.name, std::string());
     v.quantity({"length", "tube length", Quantity::length, "m", positive(50.0)}, p.length,
                std::nullopt);
-    v.computed_quantity(
-        {"diameter", "outer diameter", Quantity::length, "m", positive(2.0)}, p.fore_diameter,
-        "the diameter before it (the first part must give it)");
+    v.computed_quantity({"diameter", "outer diameter", Quantity::length, "m", positive(2.0)},
+                        p.fore_diameter, "the diameter before it (the first part must give it)");
     describe_part_mass(v, p.wall, p.mass);
   });
-  v.section({"transition", "a conical transition: a shoulder or a boattail"}, Presence::optional,
-            transition, [&] {
-              v.text({"name", "what it is (default: transition and its place)"}, p.name,
-                     std::string());
-              v.quantity({"length", "transition length", Quantity::length, "m", positive(50.0)},
-                         p.length, std::nullopt);
-              v.computed_quantity({"fore_diameter", "diameter at its fore end", Quantity::length,
-                                   "m", positive(2.0)},
-                                  p.fore_diameter, "the diameter before it");
-              v.quantity({"aft_diameter", "diameter at its aft end", Quantity::length, "m",
-                          positive(2.0)},
-                         p.aft_diameter, std::nullopt);
-              describe_part_mass(v, p.wall, p.mass);
-            });
+  v.section(
+      {"transition", "a conical transition: a shoulder or a boattail"}, Presence::optional,
+      transition, [&] {
+        v.text({"name", "what it is (default: transition and its place)"}, p.name, std::string());
+        v.quantity({"length", "transition length", Quantity::length, "m", positive(50.0)}, p.length,
+                   std::nullopt);
+        v.computed_quantity(
+            {"fore_diameter", "diameter at its fore end", Quantity::length, "m", positive(2.0)},
+            p.fore_diameter, "the diameter before it");
+        v.quantity(
+            {"aft_diameter", "diameter at its aft end", Quantity::length, "m", positive(2.0)},
+            p.aft_diameter, std::nullopt);
+        describe_part_mass(v, p.wall, p.mass);
+      });
   if (v.reading()) {
     v.require(tube != transition, "tube",
               "each item of body is one part: tube: {length, diameter} or transition: {length, "
@@ -522,9 +522,10 @@ void describe_body_part(ConfigVisitor& v, BodyPartConfig& p) {
 }
 
 void describe_guides(ConfigVisitor& v, RailGuidesConfig& g, bool lug) {
-  v.quantity({"fore", lug ? "the lug's front aft of the nose tip" : "fore button aft of the nose tip",
-              Quantity::length, "m", positive(50.0)},
-             g.fore, std::nullopt);
+  v.quantity(
+      {"fore", lug ? "the lug's front aft of the nose tip" : "fore button aft of the nose tip",
+       Quantity::length, "m", positive(50.0)},
+      g.fore, std::nullopt);
   v.quantity({"aft",
               lug ? "the lug's rear aft of the nose tip: it leaves the rail last"
                   : "aft button aft of the nose tip: it leaves the rail last",
@@ -564,8 +565,9 @@ void describe_rocket(ConfigVisitor& v, RocketConfig& r) {
   v.quantity({"roughness", "surface roughness for skin friction", Quantity::length, "m",
               closed(0.0, 1e-2)},
              r.roughness, 20e-6);
-  required_section(v, {"nose", "the nose cone (general form: its base is the first part's fore diameter)"},
-                   r.nose, describe_nose);
+  required_section(
+      v, {"nose", "the nose cone (general form: its base is the first part's fore diameter)"},
+      r.nose, describe_nose);
   v.when(!general, "rocket.body is not given (the simple form)", [&] {
     required_section(v, {"fins", "one set of identical flat fins"}, r.fins, describe_fins);
     bool boattail = r.boattail_length > 0.0;
@@ -971,10 +973,9 @@ void describe(ConfigVisitor& v, Config& c) {
                    c.motor_spec, describe_motor);
   required_section(v, {"aerodynamics", "drag, interference and the 17 tables"}, c.aero,
                    describe_aero);
-  optional_section(v,
-                   {"recovery",
-                    "parachutes and the body's drag during the descent (simulation.to_landing)"},
-                   c.recovery, describe_recovery);
+  optional_section(
+      v, {"recovery", "parachutes and the body's drag during the descent (simulation.to_landing)"},
+      c.recovery, describe_recovery);
   defaulted_section(v, {"requirements", "what the design must meet"}, c.requirements,
                     describe_requirements);
   defaulted_section(v, {"optimization", "`caliber optimize` and `caliber derive`"}, c.optimization,

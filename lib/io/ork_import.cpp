@@ -71,11 +71,11 @@ std::string find_motor_file(const OrkMotor& motor, const OrkImportSettings& s,
 }
 
 MassRole role_of(const std::string& kind) {
-  static const char* structure[] = {"nosecone",    "bodytube",      "transition",  "trapezoidfinset",
-                                    "ellipticalfinset", "freeformfinset", "tubefinset",
-                                    "centeringring", "bulkhead",     "innertube",   "tubecoupler",
-                                    "engineblock", "launchlug",     "railbutton",  "stage",
-                                    "ringtail"};
+  static const char* structure[] = {
+      "nosecone",         "bodytube",       "transition",  "trapezoidfinset",
+      "ellipticalfinset", "freeformfinset", "tubefinset",  "centeringring",
+      "bulkhead",         "innertube",      "tubecoupler", "engineblock",
+      "launchlug",        "railbutton",     "stage",       "ringtail"};
   for (const char* k : structure) {
     if (kind == k) return MassRole::structure;
   }
@@ -203,10 +203,11 @@ OrkImport import_ork(const OrkDesign& d, const OrkImportSettings& s) {
   c.motor_spec.position_aft = false;
   c.motor_spec.position = mount->motor_fore_end(motor_length) + motor_length;
   if (c.motor_spec.position > a.length() + 1e-9) {
-    out.warnings.push_back("the motor stands " +
-                           format_number(std::round((c.motor_spec.position - a.length()) * 1e4) / 10) +
-                           " mm out of the airframe (its nozzle is not at the base: the base drag "
-                           "takes no nozzle)");
+    out.warnings.push_back(
+        "the motor stands " +
+        format_number(std::round((c.motor_spec.position - a.length()) * 1e4) / 10) +
+        " mm out of the airframe (its nozzle is not at the base: the base drag "
+        "takes no nozzle)");
   }
   if (!file.length) c.motor_spec.case_length = motor->length;
   if (!file.diameter) c.motor_spec.case_diameter = motor->diameter;
@@ -217,8 +218,8 @@ OrkImport import_ork(const OrkDesign& d, const OrkImportSettings& s) {
   c.aero.moment_reference = kNaN;
   c.aero.grid_spec.mach = default_mach_axis(1.2 * c.optimization.max_mach);
   c.optimization.design_wind = kNaN;
-  for (VariableRange* v : {&c.optimization.impulse, &c.optimization.empty_mass,
-                           &c.optimization.fin_size}) {
+  for (VariableRange* v :
+       {&c.optimization.impulse, &c.optimization.empty_mass, &c.optimization.fin_size}) {
     v->min = v->max = kNaN;
   }
 
@@ -260,8 +261,7 @@ OrkImport import_ork(const OrkDesign& d, const OrkImportSettings& s) {
   c.simulation.to_landing = true;
 
   const std::string header = "imported from " + fs::path(d.file).filename().string() + " (" +
-                             (d.creator.empty() ? "OpenRocket" : d.creator) +
-                             ") by caliber import";
+                             (d.creator.empty() ? "OpenRocket" : d.creator) + ") by caliber import";
   Config copy = c;
   out.yaml = write_with_schema([&](ConfigVisitor& v) { describe(v, copy); }, header);
   // Read back as any design file is: what the import wrote must load.
