@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "lib/core/numbers.hpp"
 #include "lib/io/ork_import.hpp"
+#include "lib/io/output_file.hpp"
 #include "studies/output.hpp"
 
 namespace caliber::cli {
@@ -45,18 +47,20 @@ int run_import_command(const ImportOptions& o) {
   const OrkImport imported = import_ork(design, settings);
   for (const std::string& w : imported.warnings) std::cerr << "caliber import: note: " << w << "\n";
   if (o.out.empty()) {
-    std::cout << imported.yaml;
+    write_stdout(imported.yaml);
     return 0;
   }
   write_text_file(o.out, imported.yaml);
   const Config& c = imported.config;
-  std::cout << "wrote " << o.out << ": " << c.name << ", " << c.rocket.body.size()
-            << " body parts, " << 1 + c.rocket.more_fins.size() << " fin set(s), "
-            << c.rocket.mass.components.size() << " mass items ("
-            << format_number(c.rocket.mass.empty) << " kg empty), motor " << c.motor.name()
-            << (c.recovery ? ", " + std::to_string(c.recovery->parachutes.size()) + " parachute(s)"
-                           : std::string())
-            << "\n";
+  std::ostringstream done;
+  done << "wrote " << o.out << ": " << c.name << ", " << c.rocket.body.size() << " body parts, "
+       << 1 + c.rocket.more_fins.size() << " fin set(s), " << c.rocket.mass.components.size()
+       << " mass items (" << format_number(c.rocket.mass.empty) << " kg empty), motor "
+       << c.motor.name()
+       << (c.recovery ? ", " + std::to_string(c.recovery->parachutes.size()) + " parachute(s)"
+                      : std::string())
+       << "\n";
+  write_stdout(done.str());
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include "lib/core/errors.hpp"
 #include "lib/core/numbers.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/csv.hpp"
 
 namespace caliber {
 
@@ -43,16 +44,15 @@ std::vector<OutputRow> descent_rows(const DescentResult& d, const Config& design
   return rows;
 }
 
-void write_descent_csv(const std::filesystem::path& file, const std::vector<DescentSample>& track) {
-  std::ostringstream out;
-  out << "time_s,x_m,y_m,altitude_m,vx_mps,vy_mps,vz_mps,drag_area_m2\n";
+std::string descent_csv(const std::vector<DescentSample>& track) {
+  CsvWriter out;
+  out.header({"time_s", "x_m", "y_m", "altitude_m", "vx_mps", "vy_mps", "vz_mps", "drag_area_m2"});
   for (const DescentSample& s : track) {
-    out << format_number(s.time) << ',' << format_number(s.position.x()) << ','
-        << format_number(s.position.y()) << ',' << format_number(-s.position.z()) << ','
-        << format_number(s.velocity.x()) << ',' << format_number(s.velocity.y()) << ','
-        << format_number(s.velocity.z()) << ',' << format_number(s.drag_area) << '\n';
+    out.numbers({s.time, s.position.x(), s.position.y(), -s.position.z(), s.velocity.x(),
+                 s.velocity.y(), s.velocity.z(), s.drag_area})
+        .end_row();
   }
-  write_text_file(file, out.str());
+  return out.take();
 }
 
 std::string data_range_notes(double above_atmosphere_data, double above_wind_data) {

@@ -2,7 +2,6 @@
 // The descent and landing as users take them: summary rows, the descent track as CSV, and the
 // flight and the landing area on a map (KML, lib/io/kml.hpp) placed at the design's site.
 #include <Eigen/Core>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,8 +18,8 @@ namespace caliber {
 /// design's recovery section, in its order) its deployment and the descent rate under it.
 std::vector<OutputRow> descent_rows(const DescentResult& d, const Config& design);
 
-/// Writes a descent track as CSV: t, launch-frame position (altitude up), velocity, drag area.
-void write_descent_csv(const std::filesystem::path& file, const std::vector<DescentSample>& track);
+/// A descent track as CSV: t, launch-frame position (altitude up), velocity, drag area.
+std::string descent_csv(const std::vector<DescentSample>& track);
 
 /// Notes for a flight that went beyond its measured data (empty when it did not).
 std::string data_range_notes(double above_atmosphere_data, double above_wind_data);

@@ -9,7 +9,6 @@ rail:
   elevation: 1.4486232791552935 rad
   friction: 0.5
 wind:
-  model: constant
   speed: 5 m/s
   heading: 1.5707963267948966 rad
 rocket:
@@ -26,7 +25,6 @@ rocket:
     edges: rounded
     size: 0.125 m
     position: aft
-    cant: 0 rad
   mass:
     empty: 21.9 kg
     adjust: structure
@@ -89,4 +87,3 @@ simulation:
   tolerance: 1e-08
   max_time: 300 s
   output_interval: 0.05 s
-  to_landing: false

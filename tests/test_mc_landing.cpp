@@ -13,6 +13,7 @@
 #include "sim/landing.hpp"
 #include "sim/monte_carlo.hpp"
 #include "studies/landing_output.hpp"
+#include "studies/mc_study.hpp"
 
 using namespace caliber;
 
@@ -119,4 +120,52 @@ TEST_CASE("The nominal flight on a map: ascent, descent and landing at the site"
   CHECK_THAT(kml, Catch::Contains(std::string(lon).substr(0, 9)));
   // A design without a position has no map, and says which keys it needs.
   CHECK_THROWS_WITH(launch_site(load_example_config()), Catch::Contains("site.latitude"));
+}
+
+TEST_CASE("The Monte Carlo summary counts the landings within the radius", "[mc-landing]") {
+  // Reference: counted by hand. Five samples land at (3, 4), (0, 10), (6, 8), (20, 0) and
+  // (0, -1) m: at 5, 10, 10, 20 and 1 m from the site, four of them within 10 m (on the circle
+  // counts as inside); one more flies without a landing and one fails: both count as outside,
+  // as a failed sample does for every requirement. 4 of 7; mean point (5.8, 4.2) m.
+  const Config design = load_example_config({{"requirements.landing_radius", "10 m"}});
+  const double points[5][2] = {{3, 4}, {0, 10}, {6, 8}, {20, 0}, {0, -1}};
+  std::vector<McSample> samples;
+  for (std::size_t i = 0; i < 7; ++i) {
+    McSample s;
+    s.index = i;
+    s.ok = i != 6;
+    s.outputs.fill(i < 5 ? 1.0 : NAN);
+    if (i < 5) {
+      s.outputs[kLandingDownrange] = points[i][0];
+      s.outputs[kLandingCrossrange] = points[i][1];
+    } else if (i == 5) {
+      for (int k = 0; k < kFirstLandingOutput; ++k) s.outputs[k] = 1.0;
+    }
+    samples.push_back(s);
+  }
+  const McSummary m = summarise_monte_carlo(design, MonteCarloConfig{}, {}, samples);
+  REQUIRE(m.landing_points.size() == 5);
+  REQUIRE(m.landing);
+  CHECK(m.landing->mean.x() == Approx(5.8).epsilon(1e-12));
+  CHECK(m.landing->mean.y() == Approx(4.2).epsilon(1e-12));
+  const RequirementProbability& p = m.probabilities.back();
+  CHECK(p.name == "landing within 10 m of the site");
+  CHECK(p.met == 4);
+  CHECK(p.probability.estimate == Approx(4.0 / 7.0).epsilon(1e-12));
+  // The landing rows count only the flights that landed (the one that did not is no sample of
+  // them); the text shows the dispersion.
+  CHECK(m.statistics[kLandingDownrange].count == 5);
+  CHECK(m.statistics[kApogee].count == 6);
+  const std::string text = format_mc_text(m);
+  CHECK_THAT(text, Catch::Contains("landing dispersion (5 samples): mean point 5.8 m downrange, "
+                                   "4.2 m cross-range") &&
+                       Catch::Contains("95 % ellipse: semi-axes"));
+  CHECK_THAT(mc_summary_json(m),
+             Catch::Contains("\"landing\"") && Catch::Contains("\"semi_major_m\""));
+  // Without landings: no landing rows in the text, no landing probability.
+  std::vector<McSample> apogee_only(samples.begin() + 5, samples.end());
+  const McSummary none = summarise_monte_carlo(design, MonteCarloConfig{}, {}, apogee_only);
+  CHECK_FALSE(none.landing);
+  CHECK(none.probabilities.back().name == "all requirements together");
+  CHECK_THAT(format_mc_text(none), !Catch::Contains("landing"));
 }

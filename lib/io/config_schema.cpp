@@ -153,7 +153,9 @@ void describe_rail(ConfigVisitor& v, RailConfig& r) {
 void describe_turbulence(ConfigVisitor& v, TurbulenceConfig& t) {
   choice(v, {"model", "turbulence spectra"}, t.spectrum, kSpectra, TurbulenceSpectrum::dryden);
   int word = t.sigma ? -1 : kIntensities.index(t.intensity);
-  double sigma = t.sigma.value_or(kNaN);
+  // A given sigma is visited in place (config_numbers hands out its address); a word has none.
+  double unset = kNaN;
+  double& sigma = t.sigma && !v.reading() ? *t.sigma : unset;
   v.quantity_or_word({"intensity",
                       "MIL-F-8785C's light, moderate or severe, or one sigma for every "
                       "component at every height",
