@@ -13,7 +13,9 @@
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/csv.hpp"
+#include "lib/io/kml.hpp"
 #include "studies/json_output.hpp"
+#include "studies/landing_output.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
 
@@ -283,8 +285,11 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
     }
     ++ok;
     // In report units, the values of samples.csv: a resumed run computes from exactly these.
-    for (int k = 0; k < kMcOutputCount; ++k)
+    for (int k = 0; k < kMcOutputCount; ++k) {
+      // A flight that ends at apogee has no landing values (nan): they are not statistics.
+      if (k >= kFirstLandingOutput && std::isnan(s.outputs[k])) continue;
       out_values[static_cast<std::size_t>(k)].push_back(s.outputs[k] * mc_outputs()[k].factor);
+    }
     for (std::size_t j = 0; j < s.inputs.size() && j < in_values.size(); ++j)
       in_values[j].push_back(s.inputs[j]);
     const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
@@ -292,6 +297,9 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
                     s.outputs[kMarginMax] <= req.static_margin_max;
     const bool r = !design.optimization.min_rail_exit_speed ||
                    s.outputs[kRailExitSpeed] >= *design.optimization.min_rail_exit_speed;
+    if (std::isfinite(s.outputs[kLandingDownrange])) {
+      m.landing_points.emplace_back(s.outputs[kLandingDownrange], s.outputs[kLandingCrossrange]);
+    }
     apogee_ok += a;
     margin_ok += mm;
     rail_ok += r;
@@ -310,6 +318,16 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   // Only when a minimum rail-exit speed is configured (optimization.min_rail_exit_speed).
   if (design.optimization.min_rail_exit_speed) add("rail-exit speed above the minimum", rail_ok);
   add("all requirements together", all_ok);
+  // Flights to landing: P(landing within the radius of the site), a failed sample or one that
+  // did not land counting as outside, as for the others.
+  if (req.landing_radius && !m.landing_points.empty()) {
+    long within = 0;
+    for (const Eigen::Vector2d& p : m.landing_points) within += p.norm() <= *req.landing_radius;
+    m.probabilities.push_back(
+        {"landing within " + format_number(*req.landing_radius) + " m of the site", within,
+         wilson_interval(within, m.samples)});
+  }
+  if (m.landing_points.size() >= 3) m.landing = landing_dispersion(m.landing_points);
   for (int k : kRanked) {
     OutputDrivers d;
     d.output = k;
@@ -374,6 +392,8 @@ std::string format_mc_text(const McSummary& m) {
          "50%       95%       99%       max   mean-3sd  mean+3sd   std.err\n";
   for (int k = 0; k < kMcOutputCount; ++k) {
     const McOutputInfo& info = mc_outputs()[k];
+    // The landing's rows only for studies flown to landing.
+    if (k >= kFirstLandingOutput && m.statistics[static_cast<std::size_t>(k)].count == 0) continue;
     std::string label = std::string(info.label) + " [" + info.unit + "]";
     label.resize(std::max<std::size_t>(label.size(), 30), ' ');
     out << "  " << label;
@@ -390,6 +410,18 @@ std::string format_mc_text(const McSummary& m) {
     const Probability& w = p.probability;
     out << "  " << name << fixed("%7.2f %%", 100 * w.estimate) << "  ["
         << fixed("%.2f", 100 * w.low) << ", " << fixed("%.2f", 100 * w.high) << "] %\n";
+  }
+  if (m.landing) {
+    const LandingDispersion& d = *m.landing;
+    out << "\n  landing dispersion (" << d.count << " samples): mean point "
+        << fixed("%.1f", d.mean.x()) << " m downrange, " << fixed("%.1f", d.mean.y())
+        << " m cross-range\n";
+    for (const DispersionEllipse& e : d.ellipses) {
+      out << "  " << fixed("%2.0f", 100 * e.probability) << " % ellipse: semi-axes "
+          << fixed("%.1f", e.semi_major) << " m x " << fixed("%.1f", e.semi_minor)
+          << " m, major axis " << fixed("%+.1f", rad_to_deg(e.orientation))
+          << " deg from downrange toward the right\n";
+    }
   }
   out << "\n  what drives the spread (standardised rank regression coefficients; R^2 of the rank "
          "fit)\n";
@@ -445,6 +477,21 @@ std::string mc_summary_json(const McSummary& m) {
                              {"high", json_number(p.probability.high)}};
   }
   j["probabilities"] = std::move(probabilities);
+  if (m.landing) {
+    JsonObject landing = JsonObject::object();
+    landing["count"] = m.landing->count;
+    landing["mean_downrange_m"] = json_number(m.landing->mean.x());
+    landing["mean_crossrange_m"] = json_number(m.landing->mean.y());
+    JsonObject ellipses = JsonObject::array();
+    for (const DispersionEllipse& e : m.landing->ellipses) {
+      ellipses.push_back(JsonObject{{"probability", json_number(e.probability)},
+                                    {"semi_major_m", json_number(e.semi_major)},
+                                    {"semi_minor_m", json_number(e.semi_minor)},
+                                    {"orientation_deg", json_number(rad_to_deg(e.orientation))}});
+    }
+    landing["ellipses"] = std::move(ellipses);
+    j["landing"] = std::move(landing);
+  }
   JsonObject sensitivity = JsonObject::object();
   for (const OutputDrivers& d : m.drivers) {
     JsonObject s = JsonObject::object();
@@ -571,7 +618,12 @@ std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& fil
     }
     for (int k = 0; k < kMcOutputCount; ++k) {
       const std::size_t at = 3 + ni + static_cast<std::size_t>(k);
-      s.outputs[k] = si_value(value(rec.fields[at], header[at]), mc_outputs()[k].factor);
+      // The landing's values exist only for flights to landing: nan in a successful one too.
+      const double v =
+          k >= kFirstLandingOutput
+              ? csv_number_or_nan(rec.fields[at], "a number or nan (" + header[at] + ")")
+              : value(rec.fields[at], header[at]);
+      s.outputs[k] = si_value(v, mc_outputs()[k].factor);
     }
     if (!done.emplace(s.index, s).second) {
       throw InputError(rec.fields[0].where.describe() + ": sample " + std::to_string(s.index) +
@@ -605,13 +657,18 @@ std::string run_monte_carlo(
   write_text_file(dir / "summary.json", mc_summary_json(summary));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(design));
   write_text_file(dir / "ellipses.csv", mc_ellipses_csv(summary));
+  std::string written = "/samples.csv, summary.csv, summary.json";
+  if (summary.landing && design.site.latitude) {
+    write_text_file(dir / "landing.kml", kml_document(dispersion_kml_scene(
+                                             design, summary.landing_points, *summary.landing)));
+    written += ", landing.kml";
+  }
   bool plotted = false;
   if (gnuplot_available()) {
     write_text_file(dir / "mc.gp", mc_gnuplot_script(summary, 4 + runner.input_names().size()));
     plotted = run_gnuplot(dir / "mc.gp");
   }
-  return format_mc_text(summary) + "\nwrote " + dir.string() +
-         "/samples.csv, summary.csv, summary.json" +
+  return format_mc_text(summary) + "\nwrote " + dir.string() + written +
          (plotted && !summary.ellipses.empty() ? ", histograms and dispersion.png" : "") + "\n";
 }
 
@@ -639,13 +696,13 @@ std::string replay_monte_carlo_sample(const ConfigSource& source,
   if (ls.study.model == FlightModel::rigid_body_6dof) {
     Flight6DOptions o = runner.options_6dof();
     o.record_trajectory = true;
-    const Flight6DOutput f = fly_6dof(runner.vehicle_6dof(c, aero), o);
+    const Flight6DOutput f = fly_6dof(runner.vehicle_6dof(c, aero, index), o);
     out << format_table("6DOF flight of the sample", flight6d_rows(f.result));
     write_trajectory6d_csv(dir / (name + ".csv"), f.trajectory);
   } else {
     Flight2DOptions o = runner.options_2dof();
     o.record_trajectory = true;
-    const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c, aero), o);
+    const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c, aero, index), o);
     out << format_table("2DOF flight of the sample", flight_rows(f.result));
     write_trajectory_csv(dir / (name + ".csv"), f.trajectory);
   }

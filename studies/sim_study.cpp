@@ -1,6 +1,7 @@
 #include "studies/sim_study.hpp"
 
 #include "lib/core/errors.hpp"
+#include "studies/landing_output.hpp"
 
 namespace caliber {
 namespace {
@@ -33,6 +34,9 @@ SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_tr
     Flight6DOutput flight = fly_6dof(vehicle, o);
     s.rows = flight6d_rows(flight.result);
     s.trajectory_6dof = std::move(flight.trajectory);
+    s.descent = flight.result.descent;
+    s.descent_track = std::move(flight.descent_track);
+    s.notes = data_range_notes(flight.result.above_atmosphere_data, flight.result.above_wind_data);
     model = std::string("6DOF rigid body") + (no_damping ? " without damping" : "") + ", " +
             (config.aero.tables_file.empty() ? "semi-empirical tables"
                                              : "tables " + config.aero.tables_file);
@@ -41,7 +45,13 @@ SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_tr
     Flight2DOutput flight = fly_2dof(config, record_trajectory);
     s.rows = flight_rows(flight.result);
     s.trajectory_2dof = std::move(flight.trajectory);
+    s.descent = flight.descent;
+    s.descent_track = std::move(flight.descent_track);
+    s.notes = data_range_notes(flight.above_atmosphere_data, 0.0);
     model = "2DOF point mass";
+  }
+  if (s.descent) {
+    for (const OutputRow& r : descent_rows(*s.descent, config)) s.rows.push_back(r);
   }
   s.description = "model: " + model + ", " + integrator_label(config) + "; motor " +
                   config.motor.name() + ", " + format_fixed("%.1f", config.motor.total_impulse()) +
@@ -50,7 +60,9 @@ SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_tr
 }
 
 std::string format_sim_text(const SimStudy& s) {
-  return format_table("caliber sim: " + s.design + " (" + s.source + ")\n" + s.description, s.rows);
+  return format_table("caliber sim: " + s.design + " (" + s.source + ")\n" + s.description,
+                      s.rows) +
+         s.notes;
 }
 
 std::string sim_summary_json(const SimStudy& s) {
@@ -59,6 +71,19 @@ std::string sim_summary_json(const SimStudy& s) {
 
 std::string sim_trajectory_csv(const SimStudy& s) {
   return s.six_dof ? trajectory6d_csv(s.trajectory_6dof) : trajectory_csv(s.trajectory_2dof);
+}
+
+std::vector<Eigen::Vector3d> sim_ascent_path(const SimStudy& s) {
+  std::vector<Eigen::Vector3d> path;
+  if (s.six_dof) {
+    for (const Trajectory6DSample& p : s.trajectory_6dof) path.push_back(p.position);
+  } else {
+    // The point mass flies in the vertical plane of the rail.
+    for (const TrajectorySample& p : s.trajectory_2dof) {
+      path.push_back({p.downrange, 0.0, -p.altitude});
+    }
+  }
+  return path;
 }
 
 }  // namespace caliber

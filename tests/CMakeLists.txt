@@ -19,16 +19,21 @@ add_executable(caliber_tests
   test_kml.cpp
   test_landing.cpp
   test_mass.cpp
+  test_mc_landing.cpp
   test_monte_carlo.cpp
   test_motor.cpp
   test_motor_files.cpp
   test_optimize.cpp
   test_ork.cpp
+  test_ork_import.cpp
   test_outputs.cpp
+  test_real_flights.cpp
   test_report.cpp
+  test_rocket_config.cpp
   test_schema.cpp
   test_turbulence.cpp
-  test_units.cpp)
+  test_units.cpp
+  test_weather_config.cpp)
 target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2 pugixml::pugixml
   nlohmann_json::nlohmann_json)
 # Test data live in the repository: examples/motors holds real RASP curves (ThrustCurve.org
