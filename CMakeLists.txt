@@ -19,6 +19,24 @@ if(CALIBER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(CALIBER_FUZZ "Build only the libraries and the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
+if(CALIBER_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(yaml-cpp REQUIRED)
+  find_package(OpenMP REQUIRED)
+  find_package(pugixml REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+  find_package(ZLIB REQUIRED)
+  add_subdirectory(lib)
+  add_subdirectory(sim)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # Every dependency comes from Debian's packages (see scripts/setup-debian.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -45,6 +63,7 @@ if(CALIBER_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # the fuzz targets' replays of their corpus and reproducers
 endif()
 
 if(CALIBER_BUILD_BENCH)

@@ -68,11 +68,14 @@ class PointMass2D {
     const double g = v_.launch.gravity;
     State dy;
     if (phase.on_rail) {
-      // Along-rail motion; friction opposes sliding, and the rocket does not slide back
-      // while the thrust is below its weight along the rail.
-      double a = (f.thrust - f.drag) / f.mass - g * sin_el_ - v_.launch.rail_friction * g * cos_el_;
-      if (f.speed <= 0.0 && a < 0.0) a = 0.0;
-      dy << f.speed * cos_el_, f.speed * sin_el_, a * cos_el_, a * sin_el_;
+      // Along-rail motion at the signed along-rail speed: a rocket that slows on the rail
+      // slows along it, and the driver holds it at rest (Phase::held) while the thrust is
+      // below the weight along the rail and the friction. Drag and friction oppose the
+      // sliding, which is up the rail whenever the rocket moves.
+      const double v = rail_speed(y);
+      const double a =
+          (f.thrust - f.drag) / f.mass - g * sin_el_ - v_.launch.rail_friction * g * cos_el_;
+      dy << v * cos_el_, v * sin_el_, a * cos_el_, a * sin_el_;
       return dy;
     }
     // Thrust along the velocity, drag against it: only gravity turns the path.
@@ -82,7 +85,14 @@ class PointMass2D {
   }
 
   double rail_travel(const State& y) const { return y[0] * cos_el_ + y[1] * sin_el_; }
+  double rail_speed(const State& y) const { return y[2] * cos_el_ + y[3] * sin_el_; }
   double rail_length() const { return v_.launch.rail_length; }
+  std::string_view model_name() const { return "2DOF"; }
+  std::string_view quantity_name(int i) const {
+    static constexpr const char* kNames[] = {"the downrange position", "the altitude",
+                                             "the horizontal velocity", "the vertical velocity"};
+    return kNames[i];
+  }
   double climb_rate(const State& y) const { return y[3]; }
   double speed_rate(const State& y, const State& dy) const { return y[2] * dy[2] + y[3] * dy[3]; }
   std::span<const double> breakpoints() const { return breakpoints_; }
@@ -234,6 +244,7 @@ Flight2DOutput fly_2dof(const PointMassVehicle& vehicle, const Flight2DOptions& 
   out.result.liftoff_mass = liftoff;
   out.result.steps = stats.steps;
   out.result.evaluations = system.evaluations();
+  require_finite_result(out.result, "2DOF");
   if (out.result.rail_exit_time == 0.0) {
     throw SimulationError("apogee was reached before the rocket left the rail",
                           out.result.apogee_time);

@@ -87,9 +87,9 @@ class RigidBody6D {
       // Attitude frozen on the rail: only the along-rail acceleration, with dynamic friction,
       // and no sliding back while the thrust is below the weight along the rail.
       const double fx = -qs * ca * v_.aero_factor[0];
-      double accel = (fx + thrust) / m.mass - v_.launch.gravity * sin_el_ -
-                     v_.launch.rail_friction * v_.launch.gravity * cos_el_;
-      if (v.x() <= 0.0 && accel < 0.0) accel = 0.0;
+      // The driver holds the rocket at rest while this is not positive (Phase::held).
+      const double accel = (fx + thrust) / m.mass - v_.launch.gravity * sin_el_ -
+                           v_.launch.rail_friction * v_.launch.gravity * cos_el_;
       dy.segment<3>(3) << accel, 0.0, 0.0;
       dy.segment<4>(6).setZero();
       dy.segment<3>(10).setZero();
@@ -180,7 +180,19 @@ class RigidBody6D {
   }
 
   double rail_travel(const State& y) const { return y.segment<3>(0).dot(rail_dir_); }
+  // Body x lies along the rail while the attitude is frozen on it.
+  double rail_speed(const State& y) const { return y[3]; }
   double rail_length() const { return v_.launch.rail_length; }
+  std::string_view model_name() const { return "6DOF"; }
+  std::string_view quantity_name(int i) const {
+    static constexpr const char* kNames[] = {
+        "the north position",    "the east position",     "the down position",
+        "the body-x velocity u", "the body-y velocity v", "the body-z velocity w",
+        "the quaternion's q0",   "the quaternion's q1",   "the quaternion's q2",
+        "the quaternion's q3",   "the roll rate p",       "the pitch rate q",
+        "the yaw rate r"};
+    return kNames[i];
+  }
   double climb_rate(const State& y) const {
     return -(dcm_from_quaternion(y.segment<4>(6)).transpose() * y.segment<3>(3)).z();
   }
@@ -255,6 +267,21 @@ class Recorder6D {
     return v.stability.at(alpha_t, a.mach, burned);
   }
 
+  // [rad/s] Natural frequency of the pitch oscillation at this instant with frozen
+  // coefficients, omega^2 = q S CN_alpha (x_cp - x_cg) / I_y, the corrective moment per radian
+  // over the transverse inertia (Mandell, Caporaso & Bengen, "Topics in Advanced Model
+  // Rocketry", 1973, ch. 3); 0 where the design is not statically stable or unknown.
+  double pitch_frequency(double t, const AirData& a, const Phase& phase) const {
+    const RigidBodyVehicle& v = sys_.vehicle();
+    if (v.stability.empty()) return 0.0;
+    const double burned =
+        phase.burning || !sys_.breakpoints().empty() ? v.motor.burned_fraction(t) : 1.0;
+    const double arm = v.stability.at(0.0, a.mach, burned) * v.diameter;  // [m]
+    const double k = a.dynamic_pressure * v.tables->reference().area *
+                     v.tables->slopes(a.mach).cn_alpha * arm / v.mass.at(burned).inertia.y();
+    return k > 0.0 ? std::sqrt(k) : 0.0;
+  }
+
   void step(double t, const State13& y, const State13& dy, const Phase& phase) {
     const AirData a = sys_.air_data(y);
     FlightResult& f = r.flight;
@@ -275,8 +302,30 @@ class Recorder6D {
       f.static_margin_min = std::min(f.static_margin_min, sm);
       f.static_margin_max = std::max(f.static_margin_max, sm);
     }
+    // A fixed step longer than 2/omega (a third of the period) does not resolve the pitch
+    // oscillation: RK4 is unstable beyond |h omega| = 2.83 on the imaginary axis and AB2
+    // everywhere on it (Hairer & Wanner II, IV.2), so a growth after that is the integrator's.
+    // The first such instant is kept: later states may already be the instability's.
+    const IntegratorSettings& s = options_.integrator;
+    if (s.method != Integrator::dopri && unresolved_time_ < 0.0) {
+      const double omega = pitch_frequency(t, a, phase);
+      if (s.step * omega > 2.0) {
+        unresolved_time_ = t;
+        unresolved_omega_ = omega;
+      }
+    }
     if (a.speed > 15.0 && alpha_t > options_.tumble_alpha) {
       std::ostringstream msg;
+      if (unresolved_time_ >= 0.0) {
+        msg << "the integration became unstable, not the rocket: its angle of attack reached "
+            << rad_to_deg(alpha_t) << " deg at " << a.speed
+            << " m/s, but from t = " << unresolved_time_ << " s on the fixed step of " << s.step
+            << " s is too long for its pitch oscillation (natural period "
+            << 2.0 * kPi / unresolved_omega_ << " s there; a step below " << 2.0 / unresolved_omega_
+            << " s keeps the integration stable, a tenth of the period makes it accurate): "
+               "use a shorter simulation.step or the dopri integrator";
+        throw SimulationError(msg.str(), t);
+      }
       msg << "the rocket tumbles: its angle of attack reached " << rad_to_deg(alpha_t) << " deg at "
           << a.speed << " m/s";
       if (!std::isnan(sm)) msg << " (static margin " << sm << " calibers there";
@@ -336,6 +385,8 @@ class Recorder6D {
   const RigidBody6D& sys_;
   const Flight6DOptions& options_;
   std::vector<Trajectory6DSample>& out_;
+  double unresolved_time_ = -1.0;  // [s] first instant the fixed step exceeds 2 / omega
+  double unresolved_omega_ = 0.0;  // [rad/s] omega there
 };
 
 void check_vehicle(const RigidBodyVehicle& v) {
@@ -408,6 +459,7 @@ Flight6DOutput fly_6dof(const RigidBodyVehicle& vehicle, const Flight6DOptions& 
       quaternion_from_euler(vehicle.launch.rail_heading, vehicle.launch.rail_elevation, 0.0);
   Flight6DOutput out = integrate(sys, y, options, false);
   out.result.flight.liftoff_mass = vehicle.mass.loaded().mass;
+  require_finite_result(out.result.flight, "6DOF", !vehicle.stability.empty());
   return out;
 }
 

@@ -15,6 +15,7 @@ add_executable(caliber_tests
   test_drag_file.cpp
   test_flight2d.cpp
   test_flight6d.cpp
+  test_hardening.cpp
   test_integrators.cpp
   test_kml.cpp
   test_landing.cpp

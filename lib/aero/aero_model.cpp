@@ -69,6 +69,7 @@ double stagnation_drag(double m) {
 struct NoseDragData {
   std::vector<double> mach, cd;
   double at(double m) const {
+    if (std::isnan(m)) return m;  // the search below would leave the table
     if (m <= mach.front()) return cd.front();
     if (m >= mach.back()) return cd.back();
     const auto it = std::upper_bound(mach.begin(), mach.end(), m);

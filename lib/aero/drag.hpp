@@ -24,8 +24,10 @@ class DragCurve {
     slope_off_ = slopes(off_);
   }
 
-  /// C_D at a Mach number, with the motor burning or not.
+  /// C_D at a Mach number, with the motor burning or not; NaN for a NaN Mach (the search
+  /// below would leave the curve).
   double cd(double mach, bool burning) const {
+    if (std::isnan(mach)) return mach;
     const std::vector<double>& c = burning ? on_ : off_;
     if (mach_.size() == 1 || mach <= mach_.front()) return c.front();
     if (mach >= mach_.back()) return c.back();

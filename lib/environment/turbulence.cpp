@@ -306,6 +306,7 @@ TurbulenceModel::TurbulenceModel(const TurbulenceSettings& s) {
 const TurbulenceSettings& TurbulenceModel::settings() const { return tables_->settings; }
 
 double TurbulenceModel::stretched_height(bool vertical, double height) const {
+  if (std::isnan(height)) return height;  // the cast to an index below needs a number
   const std::vector<double>& t = vertical ? tables_->s_w : tables_->s_h;
   const double h = std::min(std::max(height, 0.0), tables_->settings.top);
   const double x = h / kTableStep;

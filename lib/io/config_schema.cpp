@@ -234,8 +234,10 @@ void describe_component(ConfigVisitor& v, MassComponentConfig& c) {
 }
 
 void describe_mass(ConfigVisitor& v, MassConfig& m) {
+  // At least a gram: lighter than any rocket that carries a motor, and far from the
+  // vanishing masses (1e-300 kg) whose accelerations overflow.
   v.computed_quantity({"empty", "everything but the propellant, payload and motor case included",
-                       Quantity::mass, "kg", positive(1e5), true},
+                       Quantity::mass, "kg", closed(1e-3, 1e5), true},
                       m.empty, "the sum of the parts");
   choice(v, {"adjust", "what a change of the empty mass moves (the optimizer's variable)"},
          m.adjust, kAdjust, EmptyMassAdjust::structure);
@@ -270,8 +272,10 @@ void describe_mass(ConfigVisitor& v, MassConfig& m) {
 }
 
 void describe_rocket(ConfigVisitor& v, RocketConfig& r) {
+  // At least 5 mm, below the smallest body tube flown (13.8 mm, Estes BT-5); a vanishing
+  // diameter (1e-300 m) would make the reference area and every static margin NaN.
   v.quantity({"diameter", "body tube outer diameter (the reference length)", Quantity::length, "m",
-              positive(2.0)},
+              closed(5e-3, 2.0)},
              r.diameter, std::nullopt);
   v.quantity({"length", "nose tip to aft end", Quantity::length, "m", positive(50.0)}, r.length,
              std::nullopt);

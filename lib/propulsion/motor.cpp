@@ -71,7 +71,10 @@ void Motor::finish() {
   }
 }
 
+// Both lookups return NaN for a NaN time (a flight whose state went non-finite): the binary
+// search below would otherwise leave the curve.
 double Motor::thrust(double t) const {
+  if (std::isnan(t)) return t;
   if (t < 0.0) return 0.0;
   if (constant_) return t <= points_.back().time ? points_.front().thrust : 0.0;
   if (t > points_.back().time) return 0.0;
@@ -84,6 +87,7 @@ double Motor::thrust(double t) const {
 }
 
 double Motor::impulse_delivered(double t) const {
+  if (std::isnan(t)) return t;
   if (t <= 0.0) return 0.0;
   if (t >= points_.back().time) return total_impulse_;
   const auto it = std::upper_bound(points_.begin(), points_.end(), t,

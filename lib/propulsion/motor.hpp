@@ -36,9 +36,9 @@ class Motor {
   static Motor from_curve(std::vector<ThrustPoint> points, double propellant_mass,
                           std::string name);
 
-  /// [N] thrust at time t [s] since ignition; zero before 0 and after burnout.
+  /// [N] thrust at time t [s] since ignition; zero before 0 and after burnout; NaN for NaN.
   double thrust(double t) const;
-  /// [N s] impulse delivered from ignition up to time t [s].
+  /// [N s] impulse delivered from ignition up to time t [s]; NaN for NaN.
   double impulse_delivered(double t) const;
   /// Fraction of the propellant burned at time t: impulse_delivered(t) / total_impulse(),
   /// in [0, 1].

@@ -1,0 +1,2 @@
+rocket:
+  diameter: 1e-300 m
