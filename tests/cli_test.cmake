@@ -158,3 +158,20 @@ string(FIND "${html}" "src=\"http" external)
 if(NOT external EQUAL -1)
   message(FATAL_ERROR "report.html refers to an external resource; it must open offline")
 endif()
+
+# Issue 13's reproducers end to end: a clear error and its exit code, never a NaN result.
+set(fz ${SOURCE_DIR}/tests/data/fuzz)
+expect_run(2 "expected a force in (0, 1e+07] N" sim --set motor.thrust=1e300N)
+expect_run(2 "rocket.mass.empty: expected a mass in [0.001, 100000] kg" sim
+           --set "rocket.mass.empty=1e-300 kg")
+expect_run(2 "rocket.diameter: expected a length in [0.005, 2] m" sim --set rocket.diameter=1e-300)
+expect_run(2 "expected a number in (0, 5], got '1e300'" sim --set aerodynamics.cd=1e300)
+expect_run(2 "from 0 to 1e+08, got '1e20'" sim --set motor.file=${fz}/motor/point_1e20.eng)
+expect_run(2 "at most 5, got '1e300'" sim --set aerodynamics.cd_file=${fz}/drag/cd_1e300.csv)
+expect_run(2 "got 'inf'" sim --model 6dof --set aerodynamics.tables=${fz}/aero_tables/inf_cell.csv)
+expect_run(1 "the 6DOF state became non-finite in free flight" sim --model 6dof
+           --set simulation.step=1)
+expect_run(1 "the integration became unstable, not the rocket" sim --model 6dof
+           --set simulation.step=0.5)
+expect_run(0 "apogee above the site" sim --model 6dof --integrator dopri
+           --set simulation.tolerance=1e-4)
