@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages caliber builds and runs with, if any is missing.
 # Runs as root, or through sudo when that is available.
+# Usage: scripts/setup-debian.sh [--fuzz]   (--fuzz: also clang and libFuzzer, for scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,10 @@ packages=(
   gnuplot-nox                        # plots (PNG) from the CSV outputs
   libopenmpi-dev openmpi-bin         # optional: Monte Carlo across processes (mpirun)
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  # clang 14 with its runtimes (libFuzzer, ASan, UBSan) and its OpenMP, for the fuzz targets.
+  packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
