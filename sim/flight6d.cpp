@@ -241,11 +241,15 @@ class RigidBody6D {
     double alpha = 0.0, beta = 0.0, mach = 0.0;
   };
   const RangeCount& range() const { return range_; }
+  // Dormand-Prince trials (sim/flight_driver.hpp): a rejected one leaves no count behind.
+  void begin_trial() const { range_before_trial_ = range_; }
+  void reject_trial() const { range_ = range_before_trial_; }
 
  private:
   const RigidBodyVehicle& v_;
   TableRangePolicy policy_;
   mutable RangeCount range_;  // diagnostics only; one system per flight
+  mutable RangeCount range_before_trial_;
   AeroReference ref_;
   double cos_el_, sin_el_;
   Eigen::Vector3d rail_dir_;

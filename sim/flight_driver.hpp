@@ -231,6 +231,9 @@ double integrate_flight(const System& sys, typename System::State y, const Integ
         continue;
       }
     } else if (s.method == Integrator::dopri) {
+      // A system that keeps diagnostics of its right-hand sides (the 6DOF's table range) counts
+      // accepted steps only: a rejected trial may pass through states the flight never reaches.
+      if constexpr (requires { sys.begin_trial(); }) sys.begin_trial();
       const DopriResult<State> r = dopri_step(rhs, t, y, f, h);
       // A trial whose state or stages are not finite (a first step after rail exit that is too
       // long for the weathercocking, say) gives no error estimate: reject it like a failed one.
@@ -241,6 +244,7 @@ double integrate_flight(const System& sys, typename System::State y, const Integ
       const double factor = err == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0);
       if (!(err <= 1.0)) {
         ++st.rejected;
+        if constexpr (requires { sys.reject_trial(); }) sys.reject_trial();
         // A non-finite trial or estimate retries at the smallest factor.
         h_adaptive = std::isfinite(err) ? h * std::min(factor, 1.0) : 0.2 * h;
         if (h_adaptive < 1e-12) {
