@@ -3,7 +3,9 @@
 // retries a non-finite trial, the 2DOF rail phase at the signed along-rail speed against the
 // closed-form motion of a kick-pause-burn motor, and the messages of each failure.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <limits>
 #include <memory>
@@ -342,6 +344,11 @@ TEST_CASE("The 6DOF Dormand-Prince flies the example's 5 m/s wind at every toler
     INFO("tolerance " << tol);
     const Flight6DOutput out = fly_6dof(rb, options_6d(Integrator::dopri, 0.01, tol));
     CHECK(out.result.flight.apogee == Approx(reference).margin(0.5));
+    // The retried trials after rail exit reached Mach 73 and 141 deg of angle of attack; the
+    // flight itself stays at Mach 0.77 and 12 deg, inside the tables: no count of rejected
+    // trials may reach its diagnostics.
+    CHECK(out.result.table_range_evaluations == 0);
+    CHECK(out.result.max_mach_beyond_tables == 0.0);
   }
 }
 
@@ -435,4 +442,32 @@ TEST_CASE("A stable rocket at a too-long fixed step is not reported as tumbling"
   const double fine = fly_6dof(rb, o).result.flight.apogee;
   o.integrator.step = 0.1;
   CHECK(fly_6dof(rb, o).result.flight.apogee == Approx(fine).margin(1.0));
+}
+
+TEST_CASE("Dormand-Prince tolerance study: apogee error and time per 6DOF flight",
+          "[.tolerance-study]") {
+  // Not a check: the measurement behind monte_carlo.tolerance's default
+  // (docs/notes/integrator-tolerance.md). Run: caliber_tests "[tolerance-study]".
+  // The example's 6DOF with its 5 m/s wind, against the same flight at 1e-11.
+  const Config c = load_example_config({});
+  const RigidBodyVehicle rb = RigidBodyVehicle::from_config(c);
+  const Flight6DResult ref = fly_6dof(rb, options_6d(Integrator::dopri, 0.01, 1e-11)).result;
+  std::printf("reference (1e-11): apogee %.6f m, %d steps\n", ref.flight.apogee, ref.flight.steps);
+  std::printf("%-9s %14s %14s %14s %8s %12s\n", "tol", "apogee_m", "error_m", "crossrange_err_m",
+              "steps", "ms/flight");
+  for (double tol : {1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8, 1e-9}) {
+    const int repeats = 20;
+    Flight6DResult r;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) {
+      r = fly_6dof(rb, options_6d(Integrator::dopri, 0.01, tol)).result;
+    }
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count() /
+        repeats;
+    std::printf("%-9.0e %14.6f %14.6f %14.6f %8d %12.3f\n", tol, r.flight.apogee,
+                r.flight.apogee - ref.flight.apogee, r.apogee_crossrange - ref.apogee_crossrange,
+                r.flight.steps, ms);
+  }
 }
