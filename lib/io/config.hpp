@@ -250,7 +250,7 @@ struct MonteCarloConfig {
   std::uint64_t seed = 1;
   FlightModel model = FlightModel::rigid_body_6dof;
   Integrator integrator = Integrator::dopri;
-  double tolerance = 1e-7;
+  double tolerance = 1e-5;
   std::vector<UncertainParameter> parameters;
   /// The framework's aerodynamic error: each of C_X, C_Y, C_Z, C_l, C_m, C_n times its own
   /// (1 + e), e drawn from this distribution per run.

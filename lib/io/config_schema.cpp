@@ -585,9 +585,12 @@ void describe(ConfigVisitor& v, MonteCarloConfig& mc) {
          FlightModel::rigid_body_6dof);
   choice(v, {"integrator", "integration method of the samples"}, mc.integrator, kIntegrators,
          Integrator::dopri);
+  // 1e-5: on the example's 6DOF with its 5 m/s wind, 2.4x fewer steps than 1e-7 for an
+  // apogee within 3 mm (2 cm across) of the converged flight, far below any Monte Carlo spread
+  // (docs/notes/integrator-tolerance.md has the measured curve).
   v.quantity(
       {"tolerance", "dopri's relative tolerance", Quantity::dimensionless, "", closed(1e-14, 1e-2)},
-      mc.tolerance, 1e-7);
+      mc.tolerance, 1e-5);
   std::vector<std::string> keys;
   for (const auto& [k, value] : mc.nominal) keys.push_back(k);
   v.keyed(
