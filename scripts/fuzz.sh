@@ -23,11 +23,12 @@ for t in "${targets[@]}"; do
   findings="$build_dir/findings/$t"
   rm -rf "$corpus" "$findings"
   mkdir -p "$corpus" "$findings"
-  # libFuzzer takes folders: copy the seed files (and folders' files) into the corpus.
+  # libFuzzer takes folders: copy the seed files (and folders' files under 1 MiB; find's
+  # -size -1M would round up and keep only empty files) into the corpus.
   while IFS= read -r seed; do
     [ -z "$seed" ] && continue
     if [ -d "$seed" ]; then
-      find "$seed" -type f -size -1M -exec cp -t "$corpus" {} + 2>/dev/null || true
+      find "$seed" -type f -size -1024k -exec cp -t "$corpus" {} + 2>/dev/null || true
     elif [ -f "$seed" ]; then
       cp "$seed" "$corpus/"
     fi
