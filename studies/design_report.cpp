@@ -8,13 +8,16 @@
 
 #include "lib/aero/aero_model.hpp"
 #include "lib/aero/geometry.hpp"
+#include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/config_schema.hpp"
 #include "sim/flight2d.hpp"
 #include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
 #include "studies/design_study.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 namespace {
@@ -229,128 +232,135 @@ std::string rocket_profile_svg(const Config& c) {
   return s.str();
 }
 
-DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
-                               const fs::path& dir, int threads) {
-  using clock = std::chrono::steady_clock;
-  make_output_dir(dir);
-  const Config c = source.load(overrides);
-  std::vector<std::pair<std::string, double>> stages;
-  auto timed = [&](const std::string& name, auto&& f) {
-    const auto t0 = clock::now();
-    auto r = f();
-    stages.push_back({name, std::chrono::duration<double>(clock::now() - t0).count()});
-    return r;
-  };
-  const std::string derive = timed("requirement derivation (2DOF map)",
-                                   [&] { return run_derive_study(c, 15, 15, dir / "derive"); });
-  const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
-    return run_optimize_study(c, true, true, dir / "optimize");
-  });
-  const Config design = load_config_file((dir / "optimize" / "design.yaml").string());
-  write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
-  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  // The 6DOF trajectory of the chosen design and the 2DOF beside it.
-  struct Flights {
-    Flight6DOutput six;
-    Flight2DOutput two;
-    std::string error;
-  };
-  const Flights flights = timed("6DOF flight of the design", [&] {
-    Flights fl;
-    try {
-      Flight6DOptions o = Flight6DOptions::from_config(design.simulation);
-      o.integrator.method = Integrator::dopri;
-      o.integrator.tolerance = 1e-7;
-      o.integrator.output_interval = 0.05;
-      o.record_trajectory = true;
-      fl.six = fly_6dof(RigidBodyVehicle::from_config(design), o);
-      fl.two = fly_2dof(design, true);
-      write_trajectory6d_csv(dir / "flight" / "trajectory_6dof.csv", fl.six.trajectory);
-      write_trajectory_csv(dir / "flight" / "trajectory_2dof.csv", fl.two.trajectory);
-      if (gnuplot_available()) {
-        std::ostringstream gp;
-        gp << "# 6DOF flight plots written by caliber; rerun with: gnuplot flight.gp\n"
-              "set datafile separator ','\nset terminal pngcairo size 1100,800 font ',10' "
-              "noenhanced\nset grid\n"
-              "set output 'flight.png'\nset multiplot layout 2,2 title '6DOF flight of the "
-              "design'\n"
-              "set xlabel 'downrange [m]'\nset ylabel 'altitude [m]'\n"
-              "plot 'trajectory_6dof.csv' skip 1 using 2:4 with lines title '6DOF', "
-              "'trajectory_2dof.csv' skip 1 using 2:3 with lines dt 2 title '2DOF'\n"
-              "set xlabel 'time [s]'\nset ylabel 'static margin after rail exit [cal]'\n"
-              "plot 'trajectory_6dof.csv' skip 1 using 1:($20 == 1 ? NaN : $19) with lines "
-              "notitle\n"
-              "set ylabel 'alpha, beta after rail exit [deg]'\nplot 'trajectory_6dof.csv' skip 1 "
-              "using 1:($20 == 1 ? NaN : $15) with lines "
-              "title 'alpha', '' skip 1 using 1:($20 == 1 ? NaN : $16) with lines title 'beta'\n"
-              "set ylabel 'Mach'\nplot 'trajectory_6dof.csv' skip 1 using 1:17 with lines "
-              "notitle\nunset multiplot\n";
-        write_text_file(dir / "flight" / "flight.gp", gp.str());
-        run_gnuplot(dir / "flight" / "flight.gp");
-      }
-    } catch (const SimulationError& e) {
-      fl.error = e.what();
-    }
-    return fl;
-  });
-  const std::string fins = timed("fin-sizing study", [&] {
-    return run_fin_sizing(ConfigSource{resolved_config_yaml(design), "design.yaml", dir.string()},
-                          {}, dir / "fins")
-        .text;
-  });
-  const MonteCarloConfig study = default_robustness_study(design);
-  McRunSettings settings;
-  settings.threads = threads;
-  const std::string mc = timed("Monte Carlo robustness check", [&] {
-    return run_monte_carlo(design, study, settings, dir / "mc");
-  });
+namespace {
 
+// The 6DOF flight of the design and the 2DOF beside it.
+struct DesignFlights {
+  Flight6DOutput six;
+  Flight2DOutput two;
+  std::string error;  ///< why the 6DOF (or 2DOF) flight failed; empty when both flew
+};
+
+DesignFlights fly_design(const Config& design) {
+  DesignFlights fl;
+  try {
+    Flight6DOptions o = Flight6DOptions::from_config(design.simulation);
+    o.integrator.method = Integrator::dopri;
+    o.integrator.tolerance = 1e-7;
+    o.integrator.output_interval = 0.05;
+    o.record_trajectory = true;
+    fl.six = fly_6dof(RigidBodyVehicle::from_config(design), o);
+    fl.two = fly_2dof(design, true);
+  } catch (const SimulationError& e) {
+    fl.error = e.what();
+  }
+  return fl;
+}
+
+const char* const kFlightScript =
+    "# 6DOF flight plots written by caliber; rerun with: gnuplot flight.gp\n"
+    "set datafile separator ','\nset terminal pngcairo size 1100,800 font ',10' "
+    "noenhanced\nset grid\n"
+    "set output 'flight.png'\nset multiplot layout 2,2 title '6DOF flight of the "
+    "design'\n"
+    "set xlabel 'downrange [m]'\nset ylabel 'altitude [m]'\n"
+    "plot 'trajectory_6dof.csv' skip 1 using 2:4 with lines title '6DOF', "
+    "'trajectory_2dof.csv' skip 1 using 2:3 with lines dt 2 title '2DOF'\n"
+    "set xlabel 'time [s]'\nset ylabel 'static margin after rail exit [cal]'\n"
+    "plot 'trajectory_6dof.csv' skip 1 using 1:($20 == 1 ? NaN : $19) with lines "
+    "notitle\n"
+    "set ylabel 'alpha, beta after rail exit [deg]'\nplot 'trajectory_6dof.csv' skip 1 "
+    "using 1:($20 == 1 ? NaN : $15) with lines "
+    "title 'alpha', '' skip 1 using 1:($20 == 1 ? NaN : $16) with lines title 'beta'\n"
+    "set ylabel 'Mach'\nplot 'trajectory_6dof.csv' skip 1 using 1:17 with lines "
+    "notitle\nunset multiplot\n";
+
+// Writes the trajectories and, with gnuplot, the flight plot.
+void write_design_flights(const DesignFlights& fl, const fs::path& dir) {
+  if (!fl.error.empty()) return;
+  write_trajectory6d_csv(dir / "trajectory_6dof.csv", fl.six.trajectory);
+  write_trajectory_csv(dir / "trajectory_2dof.csv", fl.two.trajectory);
+  if (gnuplot_available()) {
+    write_text_file(dir / "flight.gp", kFlightScript);
+    run_gnuplot(dir / "flight.gp");
+  }
+}
+
+}  // namespace
+
+std::string format_flight_comparison(const FlightResult& a, const Flight6DResult& six) {
+  const FlightResult& b = six.flight;
+  std::ostringstream cmp;
+  cmp << "quantity                    2DOF        6DOF\n";
+  const struct {
+    const char* name;
+    double x, y;
+  } rows[] = {{"apogee [m]", a.apogee, b.apogee},
+              {"time to apogee [s]", a.apogee_time, b.apogee_time},
+              {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
+              {"max speed [m/s]", a.max_speed, b.max_speed},
+              {"max Mach", a.max_mach, b.max_mach},
+              {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
+              {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
+              {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
+              {"SM at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
+              {"SM at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
+  for (const auto& r : rows) {
+    std::string n = r.name;
+    n.resize(26, ' ');
+    cmp << n << fixed("%10.3f", r.x) << "  " << fixed("%10.3f", r.y) << "\n";
+  }
+  cmp << "cross-range at apogee [m]       -      " << fixed("%10.3f", six.apogee_crossrange) << "\n"
+      << "max angle of attack [deg]       -      " << fixed("%10.3f", rad_to_deg(six.max_alpha))
+      << "\n";
+  return cmp.str();
+}
+
+MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
+  MonteCarloConfig study = default_robustness_study(design);
+  if (loaded.monte_carlo) {
+    study.samples = loaded.monte_carlo->samples;
+    study.seed = loaded.monte_carlo->seed;
+  }
+  return study;
+}
+
+std::string design_verdict(const DesignJob& job) {
+  return job.feasible
+             ? "The design meets every requirement in the nominal 2DOF and 6DOF checks."
+             : "No design within the bounds meets every requirement: the report shows the design "
+               "that violates them least, and by how much.";
+}
+
+std::string design_timing_text(const DesignJob& job) {
+  std::ostringstream timing;
+  double total = 0.0;
+  for (const auto& [name, t] : job.stages) total += t;
+  for (const auto& [name, t] : job.stages) {
+    std::string n = name;
+    n.resize(40, ' ');
+    timing << n << fixed("%8.2f s", t) << fixed("  %5.1f %%", 100 * t / total) << "\n";
+  }
+  timing << "total                                   " << fixed("%8.2f s", total) << "\n";
+  return timing.str();
+}
+
+void write_design_report(const DesignJob& job, const fs::path& dir) {
   Report report(dir);
-  const std::string verdict =
-      optimized.feasible
-          ? "The design meets every requirement in the nominal 2DOF and 6DOF checks."
-          : "No design within the bounds meets every requirement: the report shows the design "
-            "that violates them least, and by how much.";
-  report.paragraph(verdict);
+  report.paragraph(design_verdict(job));
   report.heading("Design");
-  report.svg(rocket_profile_svg(design), "profile.svg",
+  report.svg(rocket_profile_svg(job.design), "profile.svg",
              "side view with the CG (loaded, empty) and the CP at Mach 0.3");
-  report.preformatted(optimized.text);
+  report.preformatted(job.optimize_text);
   report.heading("Requirement map");
   report.image("derive/requirement_map.png",
                "apogee over total impulse x empty mass, the band in red");
-  report.preformatted(derive);
+  report.preformatted(job.derive_text);
   report.heading("6DOF flight and the 2DOF beside it");
-  if (!flights.error.empty()) {
-    report.paragraph("The 6DOF flight of the design failed: " + flights.error);
+  if (!job.flight_error.empty()) {
+    report.paragraph("The 6DOF flight of the design failed: " + job.flight_error);
   } else {
-    const FlightResult& a = flights.two.result;
-    const FlightResult& b = flights.six.result.flight;
-    std::ostringstream cmp;
-    cmp << "quantity                    2DOF        6DOF\n";
-    const struct {
-      const char* name;
-      double x, y;
-    } rows[] = {{"apogee [m]", a.apogee, b.apogee},
-                {"time to apogee [s]", a.apogee_time, b.apogee_time},
-                {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
-                {"max speed [m/s]", a.max_speed, b.max_speed},
-                {"max Mach", a.max_mach, b.max_mach},
-                {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
-                {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
-                {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
-                {"SM at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
-                {"SM at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
-    for (const auto& r : rows) {
-      std::string n = r.name;
-      n.resize(26, ' ');
-      cmp << n << fixed("%10.3f", r.x) << "  " << fixed("%10.3f", r.y) << "\n";
-    }
-    cmp << "cross-range at apogee [m]       -      "
-        << fixed("%10.3f", flights.six.result.apogee_crossrange) << "\n"
-        << "max angle of attack [deg]       -      "
-        << fixed("%10.3f", rad_to_deg(flights.six.result.max_alpha)) << "\n";
-    report.preformatted(cmp.str());
+    report.preformatted(format_flight_comparison(job.flight_2dof, job.flight_6dof));
     report.image("flight/flight.png",
                  "6DOF trajectory, static margin, angles of attack and Mach over the flight");
   }
@@ -360,39 +370,71 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   report.image("fins/margin_wind_rail_exit.png",
                "static margin at rail exit over cross wind and rail-exit speed");
   report.image("fins/margin_fin_size.png", "static margin over the ascent against fin size");
-  report.preformatted(fins);
+  report.preformatted(job.fins_text);
   report.heading("Monte Carlo robustness check");
-  report.preformatted(mc);
+  report.preformatted(job.mc_text);
   report.image("mc/dispersion.png", "apogee positions with 1, 2 and 3 sigma ellipses");
   for (const McOutputInfo& o : mc_outputs()) {
     report.image(fs::path("mc") / (std::string("hist_") + o.column + ".png"),
                  std::string(o.label) + " histogram");
   }
-  std::ostringstream timing;
-  double total = 0.0;
-  for (const auto& [name, t] : stages) total += t;
-  for (const auto& [name, t] : stages) {
-    std::string n = name;
-    n.resize(40, ' ');
-    timing << n << fixed("%8.2f s", t) << fixed("  %5.1f %%", 100 * t / total) << "\n";
-  }
-  timing << "total                                   " << fixed("%8.2f s", total) << "\n";
   report.heading("Run");
   report.paragraph(
       "Every table above is also in the CSV files beside this report, with the gnuplot scripts "
       "that drew the "
       "plots; the resolved configuration is config.resolved.yaml and the design design.yaml.");
-  report.preformatted(timing.str());
-  report.write("caliber design report: " + c.name);
+  report.preformatted(design_timing_text(job));
+  report.write("caliber design report: " + job.name);
+}
+
+DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
+                               const fs::path& dir, int threads) {
+  using clock = std::chrono::steady_clock;
+  make_output_dir(dir);
+  const Config c = source.load(overrides);
+  DesignJob job;
+  job.name = c.name;
+  auto timed = [&](const std::string& name, auto&& f) {
+    const auto t0 = clock::now();
+    auto r = f();
+    job.stages.push_back({name, std::chrono::duration<double>(clock::now() - t0).count()});
+    return r;
+  };
+  job.derive_text = timed("requirement derivation (2DOF map)",
+                          [&] { return run_derive_study(c, 15, 15, dir / "derive"); });
+  const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
+    return run_optimize_study(c, true, true, dir / "optimize");
+  });
+  job.feasible = optimized.feasible;
+  job.optimize_text = optimized.text;
+  job.design = load_config_file((dir / "optimize" / "design.yaml").string());
+  write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
+  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
+  const DesignFlights flights = timed("6DOF flight of the design", [&] {
+    DesignFlights fl = fly_design(job.design);
+    write_design_flights(fl, dir / "flight");
+    return fl;
+  });
+  job.flight_error = flights.error;
+  job.flight_2dof = flights.two.result;
+  job.flight_6dof = flights.six.result;
+  job.fins_text = timed("fin-sizing study", [&] {
+    return run_fin_sizing(
+               ConfigSource{resolved_config_yaml(job.design), "design.yaml", dir.string()}, {},
+               dir / "fins")
+        .text;
+  });
+  const MonteCarloConfig study = design_job_study(c, job.design);
+  McRunSettings settings;
+  settings.threads = threads;
+  job.mc_text = timed("Monte Carlo robustness check",
+                      [&] { return run_monte_carlo(job.design, study, settings, dir / "mc"); });
+  write_design_report(job, dir);
   DesignJobResult result;
-  result.meets_requirements = optimized.feasible;
-  std::ostringstream out;
-  out << "caliber design: " << c.name << "\n"
-      << verdict << "\n\n"
-      << optimized.text << "\n"
-      << timing.str() << "wrote " << (dir / "report.html").string() << " and "
-      << (dir / "report.md").string() << "\n";
-  result.text = out.str();
+  result.meets_requirements = job.feasible;
+  result.text = "caliber design: " + job.name + "\n" + design_verdict(job) + "\n\n" +
+                job.optimize_text + "\n" + design_timing_text(job) + "wrote " +
+                (dir / "report.html").string() + " and " + (dir / "report.md").string() + "\n";
   return result;
 }
 

@@ -3,9 +3,12 @@
 // 6DOF check with the verification loop, the Monte Carlo robustness check, and one report.
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
+#include "sim/flight6d.hpp"
 
 namespace caliber {
 
@@ -14,14 +17,44 @@ struct DesignJobResult {
   std::string text;                 ///< printed summary with the stage timings
 };
 
+/// What the main job's stages found: each stage's printed text (its files are written in its
+/// own folder), the design, its flights and the time each stage took.
+struct DesignJob {
+  std::string name;  ///< the design's name
+  bool feasible = false;
+  Config design;  ///< the optimized design
+  std::string derive_text, optimize_text, fins_text, mc_text;
+  std::string flight_error;  ///< why the 6DOF or 2DOF flight of the design failed (else empty)
+  FlightResult flight_2dof;
+  Flight6DResult flight_6dof;
+  std::vector<std::pair<std::string, double>> stages;  ///< name, [s]
+};
+
+/// The report's verdict in one sentence.
+std::string design_verdict(const DesignJob& job);
+/// The stage timings as a table.
+std::string design_timing_text(const DesignJob& job);
+/// Writes DIR/report.md (images beside it), DIR/report.html (self-contained: images inline)
+/// and DIR/profile.svg from the job and the plots its stages left in DIR.
+void write_design_report(const DesignJob& job, const std::filesystem::path& dir);
+
 /// Runs the whole job on a design source and writes DIR/report.html (self-contained),
 /// DIR/report.md and every CSV, plot script, the resolved configuration and design.yaml.
 DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
                                const std::filesystem::path& dir, int threads);
 
 /// The default robustness study around a design: the framework's "everything" group
-/// (docs/models.md) with its spreads about the design's own nominal values.
+/// (docs/models.md) with its spreads about the design's own nominal values; 20000 samples
+/// and seed 4 unless the design has a monte_carlo section.
 MonteCarloConfig default_robustness_study(const Config& design);
+
+/// The study the main job runs: the default robustness study about the optimized `design`,
+/// with the samples and seed of the configuration the user gave (`loaded`: monte_carlo.samples
+/// and monte_carlo.seed from the design file or --set).
+MonteCarloConfig design_job_study(const Config& loaded, const Config& design);
+
+/// The 2DOF and 6DOF summaries of one design side by side (the report's comparison table).
+std::string format_flight_comparison(const FlightResult& two_dof, const Flight6DResult& six_dof);
 
 /// SVG side view of the rocket (nose profile, body, fins) with the CG (loaded and empty) and
 /// the CP (alpha 0, Mach 0.3) marked.
