@@ -118,7 +118,7 @@ TEST_CASE("Physically impossible designs are reported in words", "[config]") {
   CHECK_THAT(nose,
              Catch::Contains("rocket.nose.length") && Catch::Contains("shorter than the rocket"));
   const std::string mass = error_of(example_with("empty: 21.9 kg", "empty: -2 kg"));
-  CHECK_THAT(mass, Catch::Contains("rocket.mass.empty") && Catch::Contains("in (0, 100000] kg") &&
+  CHECK_THAT(mass, Catch::Contains("rocket.mass.empty") && Catch::Contains("in [0.001, 100000] kg") &&
                        Catch::Contains("got '-2 kg'"));
 }
 

@@ -456,8 +456,10 @@ void describe_component(ConfigVisitor& v, MassComponentConfig& c) {
 }
 
 void describe_mass(ConfigVisitor& v, MassConfig& m) {
+  // At least a gram: lighter than any rocket that carries a motor, and far from the
+  // vanishing masses (1e-300 kg) whose accelerations overflow.
   v.computed_quantity({"empty", "everything but the propellant, payload and motor case included",
-                       Quantity::mass, "kg", positive(1e5), true},
+                       Quantity::mass, "kg", closed(1e-3, 1e5), true},
                       m.empty, "the sum of the parts");
   choice(v, {"adjust", "what a change of the empty mass moves (the optimizer's variable)"},
          m.adjust, kAdjust, EmptyMassAdjust::structure);
@@ -558,8 +560,10 @@ void describe_rocket(ConfigVisitor& v, RocketConfig& r) {
           r.body, describe_body_part);
   const bool general = r.general_form();
   v.when(!general, "rocket.body is not given (the simple form)", [&] {
+    // At least 5 mm, below the smallest body tube flown (13.8 mm, Estes BT-5); a vanishing
+    // diameter (1e-300 m) would make the reference area and every static margin NaN.
     v.quantity({"diameter", "body tube outer diameter (the reference length)", Quantity::length,
-                "m", positive(2.0)},
+                "m", closed(5e-3, 2.0)},
                r.diameter, std::nullopt);
     v.quantity({"length", "nose tip to aft end", Quantity::length, "m", positive(50.0)}, r.length,
                std::nullopt);
@@ -910,9 +914,12 @@ void describe(ConfigVisitor& v, MonteCarloConfig& mc) {
          FlightModel::rigid_body_6dof);
   choice(v, {"integrator", "integration method of the samples"}, mc.integrator, kIntegrators,
          Integrator::dopri);
+  // 1e-5: on the example's 6DOF with its 5 m/s wind, 2.4x fewer steps than 1e-7 for an
+  // apogee within 3 mm (2 cm across) of the converged flight, far below any Monte Carlo spread
+  // (docs/notes/integrator-tolerance.md has the measured curve).
   v.quantity(
       {"tolerance", "dopri's relative tolerance", Quantity::dimensionless, "", closed(1e-14, 1e-2)},
-      mc.tolerance, 1e-7);
+      mc.tolerance, 1e-5);
   std::vector<std::string> keys;
   for (const auto& [k, value] : mc.nominal) keys.push_back(k);
   v.keyed(
