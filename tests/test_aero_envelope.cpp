@@ -101,17 +101,20 @@ TEST_CASE("Skyward against Missile DATCOM: drag, damping and the linear centre o
   for (const auto& r : c.mach) {
     INFO("Mach " << r.mach);
     // Targets of the issue: CA(0) within 10 % (measured: -6.3 % to +4.2 %), CM_q within 25 %
-    // (+5 to +8 %), the alpha -> 0 centre of pressure within 0.15 cal (<= 0.1 cal).
+    // (+5 to +8 %), the centre of pressure at 1 deg within 0.15 cal (measured <= 0.11 cal to
+    // Mach 0.8, 0.14 and 0.17 cal at Mach 0.9 and 1, where DATCOM's body lift grows).
     CHECK(relative(r.ca0[0], r.ca0[1]) < 0.10);
     CHECK(relative(r.clm_q[0], r.clm_q[1]) < 0.25);
-    CHECK(std::abs(r.x_cp0[0] - r.x_cp0[1]) / d < 0.15);
+    CHECK(std::abs(r.x_cp0[0] - r.x_cp0[1]) / d < (r.mach <= 0.8 + 1e-9 ? 0.15 : 0.2));
     // Roll damping: strip theory within 2 % of DATCOM; 10 % leaves room for the Mach trend.
     CHECK(relative(r.cll_p[0], r.cll_p[1]) < 0.10);
-    // CN_alpha is 9-14 % below DATCOM's (the nose and the fins by slender-body interference;
-    // DATCOM's excess is spread over nose and fins alike, its CP agrees): the issue's 10 % is
-    // not met; this pins the present gap.
+    // CN(1 deg) / 1 deg is 10-15 % below DATCOM's (the issue's 10 % is not met). The short
+    // component is the body: Missile DATCOM adds an afterbody lift to slender-body theory (its
+    // body-alone page of the Exocet deck, exocet_leading_zero_format/for006.dat, has the
+    // potential CN slope 2.92 per rad where slender-body theory gives 2.0, centred 72 % down
+    // the afterbody), while its fin-alone slope is Helmbold's within 2 %. This pins the gap.
     CHECK(r.cn_alpha[0] < r.cn_alpha[1]);
-    CHECK(relative(r.cn_alpha[0], r.cn_alpha[1]) < 0.15);
+    CHECK(relative(r.cn_alpha[0], r.cn_alpha[1]) < 0.16);
     // CN_q: the slender-body body term brings it within 22 % (a lever arm on the nose gave
     // -67 %).
     CHECK(relative(r.cn_q[0], r.cn_q[1]) < 0.25);
@@ -138,23 +141,32 @@ TEST_CASE("Skyward against Missile DATCOM: normal force and its centre to 7.5 de
     if (r.alpha_deg > 7.5 + 1e-9) continue;
     INFO("Mach " << r.mach << ", alpha " << r.alpha_deg << " deg");
     ++rows;
-    // Measured: CN 7-14 % below DATCOM (the linear deficit above, shrinking with alpha as the
-    // cross-flow terms grow), x_cp within 0.40 cal (0.15 cal is the issue's target: met to
-    // 2.5 deg at every Mach, not beyond; see the travel below).
-    CHECK(relative(r.cn[0], r.cn[1]) < 0.15);
-    CHECK(std::abs(r.x_cp[0] - r.x_cp[1]) / d < 0.40);
-    if (r.alpha_deg <= 1.0) CHECK(std::abs(r.x_cp[0] - r.x_cp[1]) / d < 0.15);
+    // Centre of pressure: the issue's 0.15 cal at every alpha to 7.5 deg, met to Mach 0.8
+    // (measured at most 0.14 cal); at Mach 0.9 and 1 caliber's is aft by up to 0.21 and
+    // 0.31 cal (its linear centre already 0.15 and 0.19 cal aft: DATCOM's afterbody lift).
+    const double dx = std::abs(r.x_cp[0] - r.x_cp[1]) / d;
+    CHECK(dx < (r.mach <= 0.8 + 1e-9 ? 0.15 : 0.35));
+    // CN: 10-12.4 % below DATCOM to Mach 0.9, 14.7 % at Mach 1, the linear deficit of the
+    // first test case; the issue's 10 % is not met. DATCOM prints CN to three decimals, 0.1
+    // deg's 0.023 only to 2 %: compared from 0.5 deg.
+    if (r.alpha_deg >= 0.5) {
+      CHECK(r.cn[0] < r.cn[1]);
+      CHECK(relative(r.cn[0], r.cn[1]) < (r.mach <= 0.9 + 1e-9 ? 0.13 : 0.16));
+    }
   }
   CHECK(rows == 70);  // 7 positive alphas x 10 Machs
-  // CP travel from 1 to 7.5 deg: caliber 0.52-0.55 cal, DATCOM 0.14-0.36 cal. The body's
-  // cross-flow (Jorgensen, at the planform centroid) carries 0.34 of the 0.48 non-linear normal
-  // force at 7.5 deg; DATCOM's acts 0.15 m ahead of the fins. The issue's 30 % is not met; the
-  // travel is pinned (before this model it was 1.06-1.10 cal).
+  // CP travel from 1 to 7.5 deg, DATCOM 0.145 to 0.36 cal from Mach 0.1 to 1: the issue's
+  // 30 % met to Mach 0.9 (caliber 0.187 to 0.214 cal, +29 % to -23 %), not at Mach 1 (-39 %).
+  // The non-linear force now sits where DATCOM's does (2.04 m at Mach 0.1 and 7.5 deg): the
+  // body's cross-flow of a turbulent boundary layer (0.20 of CN at the planform centroid) and
+  // the fins' cross-flow at their equivalent angle (0.18 at the fins); before this model the
+  // travel was 0.52-0.55 cal.
   for (const auto& r : c.mach) {
     INFO("Mach " << r.mach);
-    CHECK(r.travel[0] > r.travel[1]);
-    CHECK(r.travel[0] == Approx(0.53).margin(0.03));
+    if (r.mach <= 0.9 + 1e-9) CHECK(std::abs(r.travel[0] / r.travel[1] - 1.0) < 0.30);
+    CHECK(r.travel[0] == Approx(0.2).margin(0.025));
   }
+  CHECK(c.mach[9].travel[0] < 0.7 * c.mach[9].travel[1]);  // the pinned gap at Mach 1
 }
 
 TEST_CASE("Javelin (two fin sets) against Missile DATCOM to 30 deg", "[aero][datcom-compare]") {
@@ -163,24 +175,142 @@ TEST_CASE("Javelin (two fin sets) against Missile DATCOM to 30 deg", "[aero][dat
   const DatcomImport imp =
       read_datcom_for006(kData + "javelin_2finsets_deflections/for006.dat", 0.0);
   const AeroTables& t = imp.tables;
+  REQUIRE(t.mach().size() == 6);  // Mach 0.1 to 0.6
   for (double m : t.mach()) {
-    const double cna_datcom = t.evaluate(deg_to_rad(5.0), 0.0, m)[kCN];
     for (double a_deg : {5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) {
       INFO("Mach " << m << ", alpha " << a_deg);
       const double a = deg_to_rad(a_deg);
       const double ours = aero.cn(a, m), theirs = t.evaluate(a, 0.0, m)[kCN];
-      // To 10 deg within 15 % (the issue's tolerance; measured -10 % to +8 %); at 15 deg
-      // within 22 % (+6 % to +22 %). Beyond, DATCOM's panels stall (its CN at Mach 0.1 peaks at 25
-      // deg and falls, by 30 deg only 55 % of Mach 0.6's); caliber models no panel stall: its CN
-      // keeps rising
-      // (+34 % at 20 deg, +125 % at 30 deg at Mach 0.1, +33 % at 30 deg at Mach 0.6). Not
-      // met beyond 10 deg.
-      if (a_deg <= 10.0) CHECK(relative(ours, theirs) < 0.15);
-      if (a_deg == 15.0) CHECK(relative(ours, theirs) < 0.23);
-      if (a_deg > 15.0) CHECK(ours > theirs);
+      // The issue's 15 % to 30 deg: met at every Mach to 20 deg (measured -11 % to +12 %)
+      // and at Mach 0.4 to 0.6 to 30 deg (-8 % to +10 %), with the panels' stall at their
+      // equivalent angle. Not met at Mach 0.1 to 0.3 beyond 20 deg: DATCOM's CN there peaks
+      // and falls (at Mach 0.1 4.98 at 30 deg against 8.99 at Mach 0.6; its section stall
+      // depends on the chord Reynolds number, 1.2e5 at Mach 0.1), caliber's keeps growing
+      // with the cross-flow terms (+30 % and +68 % at 25 and 30 deg at Mach 0.1, +19 % at 30
+      // deg at Mach 0.3). Before the stall model: +125 % at 30 deg, Mach 0.1.
+      if (a_deg <= 20.0 || m >= 0.4 - 1e-9) {
+        CHECK(relative(ours, theirs) < 0.15);
+      } else {
+        CHECK(ours > theirs);
+        CHECK(relative(ours, theirs) < (m < 0.15 ? 0.75 : 0.45));
+      }
     }
-    (void)cna_datcom;
   }
+}
+
+TEST_CASE("Body cross-flow: the cylinder's drag of laminar and of turbulent separation", "[aero]") {
+  // Laminar: the subcritical cylinder of Gowen & Perkins (NACA TN 2960, fig. 9), 1.2 at low
+  // speed, 2.1 at Mach 1. Turbulent: Roshko's transcritical cylinder, 0.7 (J. Fluid Mech. 10,
+  // 1961), to the cylinder's critical Mach number 0.395, then on the line to 2.1 at Mach 1.
+  const auto lam = CrossflowSeparation::laminar, turb = CrossflowSeparation::turbulent;
+  CHECK(crossflow_drag_coefficient(0.1, lam) == Approx(1.2).epsilon(1e-12));
+  CHECK(crossflow_drag_coefficient(0.1, turb) == Approx(0.7).epsilon(1e-12));
+  CHECK(crossflow_drag_coefficient(0.395, turb) == Approx(0.7).epsilon(1e-12));
+  CHECK(crossflow_drag_coefficient(0.7, turb) == Approx(0.7 + 1.4 * 0.305 / 0.605).epsilon(1e-9));
+  for (double mc : {1.0, 1.5, 2.5}) {  // Gowen & Perkins: no Reynolds-number effect from Mach 1
+    CHECK(crossflow_drag_coefficient(mc, turb) ==
+          Approx(crossflow_drag_coefficient(mc, lam)).epsilon(1e-12));
+  }
+  CHECK(crossflow_drag_coefficient(1.0 - 1e-9, turb) == Approx(2.1).epsilon(1e-6));
+  // The body's viscous normal force: eta C_dc (A_plan / A_ref) sin^2(alpha) (Jorgensen, NASA
+  // TR R-474, eq. 1), at Mach 0.3 and 6 deg for both separations.
+  for (const auto sep : {lam, turb}) {
+    AeroModelOptions o;
+    o.crossflow = sep;
+    const SemiEmpiricalAero aero(skyward(), o);
+    const double a = deg_to_rad(6.0), sa = std::sin(a);
+    const double expected = crossflow_length_factor(2.8 / 0.15) * aero.body().planform_area /
+                            aero.reference_area() * (sep == lam ? 1.2 : 0.7) * sa * sa;
+    CHECK(aero.normal_force(a, 0.3).body_viscous == Approx(expected).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("Fin panels at their equivalent angle: the cross-flow term grows as (K_W(B) sin a)^2",
+          "[aero]") {
+  // The equivalent angle of attack (Hemsch & Nielsen, J. Spacecraft Rockets 20, 1983): the
+  // body's upwash multiplies the panel's normal velocity by K_W(B), tan(a_eq) = K_W(B) tan(a)
+  // in the dynamic pressure q (cos^2 a + K_W(B)^2 sin^2 a). Then the panel's load is exactly
+  // K_W(B) CN_a1 sin a cos a + K_W(B)^2 C_dc,plate (A_f / A_ref) sin^2 a, and the body carries
+  // K_B(W) / K_W(B) of it. By hand for the Skyward at Mach 0.3 and 4 deg: panels at 120 and
+  // 240 deg see sin a sin(phi), the one at 0 deg nothing.
+  const SemiEmpiricalAero aero(skyward(), AeroModelOptions{});
+  const FinGeometry& g = aero.fins();
+  const auto [kwb, kbw] = slender_body_interference(0.075 / 0.225);
+  const double cna1 = aero.fin_cn_alpha_single(0.3);
+  const double kv = 1.98 * g.area / aero.reference_area();
+  const double a = deg_to_rad(4.0);
+  double beyond = 0.0;
+  for (double phi : {deg_to_rad(120.0), deg_to_rad(240.0)}) {
+    const double sl = std::sin(a) * std::sin(phi), c = std::sqrt(1 - sl * sl);
+    beyond += std::sin(phi) * (kwb + kbw) * (cna1 * sl * (c - 1) + kwb * kv * sl * std::abs(sl));
+  }
+  CHECK(aero.normal_force(a, 0.3).fin_nonlinear == Approx(beyond).epsilon(1e-9));
+  CHECK(beyond > 0.0);
+}
+
+namespace {
+
+// A body with four high-aspect-ratio fins at roll 0 (panels at 0, 90, 180, 270 deg: in pitch
+// only the horizontal pair loads): the fin of the Javelin's wings on a plain body.
+Airframe cruciform() {
+  Airframe a;
+  a.nose = {NoseShape::ogive, 0.2, 0.127, 0.0};
+  a.sections.push_back({"body", 0.9, 0.127, 0.127});
+  FinSet f;
+  f.count = 4;
+  f.root_chord = 0.05;
+  f.tip_chord = 0.05;
+  f.span = 0.134;
+  f.thickness = 0.004;
+  f.position = 1.0;
+  f.edges = FinEdges::airfoil;
+  a.fin_sets.push_back(f);
+  a.roughness = 0.0;
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("Fin panels stall at their section's maximum lift; broadside they are flat plates",
+          "[aero]") {
+  AeroModelOptions stalling, unlimited;
+  unlimited.fin_cl_max = 5.0;  // above CN_a1 / 2: never reached
+  const SemiEmpiricalAero a(cruciform(), stalling), b(cruciform(), unlimited);
+  const FinGeometry& g = a.fins();
+  const double area = a.reference_area(), m = 0.3;
+  const auto [kwb, kbw] = slender_body_interference(0.0635 / (0.0635 + 0.134));
+  const double cna1 = a.fin_cn_alpha_single(m);
+  // Below the stall the limit changes nothing.
+  CHECK(a.cn(deg_to_rad(3.0), m) == Approx(b.cn(deg_to_rad(3.0), m)).epsilon(1e-12));
+  // At 30 deg the horizontal panels (sine 0.5, equivalent angle atan(K_W(B) tan 30 deg)) have
+  // stalled: their circulatory load stops at 0.9 A_f / A_ref in the local dynamic pressure
+  // q = cos^2 + K_W(B)^2 sin^2, instead of K_W(B) CN_a1 sin cos; both panels, with the
+  // carry-over K_B(W) / K_W(B).
+  const double s = 0.5, c = std::sqrt(0.75), q = c * c + kwb * kwb * s * s;
+  const double se = kwb * s / std::sqrt(q), ce = c / std::sqrt(q);
+  REQUIRE(cna1 * se * ce > 0.9 * g.area / area);  // past the stall
+  const double lost = 2 * (1 + kbw / kwb) * (kwb * cna1 * s * c - q * 0.9 * g.area / area);
+  CHECK(b.cn(deg_to_rad(30.0), m) - a.cn(deg_to_rad(30.0), m) == Approx(lost).epsilon(1e-9));
+  CHECK(lost > 0.1 * b.cn(deg_to_rad(30.0), m));
+  // A lower aspect ratio stalls later: the same panel area as a root chord 0.134, span 0.05
+  // fin (A 0.75) has not stalled at 30 deg.
+  Airframe low = cruciform();
+  low.fin_sets[0].root_chord = low.fin_sets[0].tip_chord = 0.134;
+  low.fin_sets[0].span = 0.05;
+  low.fin_sets[0].position = 0.95;
+  CHECK(SemiEmpiricalAero(low, stalling).cn(deg_to_rad(30.0), m) ==
+        Approx(SemiEmpiricalAero(low, unlimited).cn(deg_to_rad(30.0), m)).epsilon(1e-12));
+  // Broadside (90 deg) the circulatory part is gone: each horizontal panel is the flat plate
+  // of C_D 1.98 (Hoerner) in the dynamic pressure K_W(B)^2 q of the body's cross-flow; the
+  // body adds only its viscous cross-flow (the potential term is zero at 90 deg).
+  const NormalForceAtAlpha broad = a.normal_force(0.5 * kPi, m);
+  CHECK(broad.cn - broad.body_viscous ==
+        Approx(2 * (kwb + kbw) * kwb * 1.98 * g.area / area).epsilon(1e-9));
+  // A maximum lift coefficient outside (0, 10) is refused.
+  AeroModelOptions bad;
+  bad.fin_cl_max = 0.0;
+  CHECK_THROWS_WITH(SemiEmpiricalAero(cruciform(), bad),
+                    Catch::Contains("maximum section lift coefficient must be in (0, 10), got 0"));
 }
 
 TEST_CASE("Supersonic fin lift follows Ackeret and Busemann; no step through Mach 1",

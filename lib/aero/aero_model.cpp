@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <tuple>
 
@@ -228,7 +229,7 @@ BusemannCoefficients busemann_coefficients(double mach) {
   return k;
 }
 
-double crossflow_drag_coefficient(double mc) {
+double crossflow_drag_coefficient(double mc, CrossflowSeparation separation) {
   // Circular cylinders normal to the stream, subcritical Reynolds numbers: 1.2 at low speed,
   // a maximum of about 2.1 at Mach 1, falling to 1.34 at Mach 2.9 (Gowen & Perkins, "Drag of
   // circular cylinders for a wide range of Reynolds numbers and Mach numbers", NACA TN 2960,
@@ -236,7 +237,20 @@ double crossflow_drag_coefficient(double mc) {
   static const double m[] = {0.0, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 2.5, 2.9};
   static const double c[] = {1.2, 1.2, 1.23, 1.3, 1.42, 1.6, 1.8,
                              2.0, 2.1, 1.95, 1.7, 1.5,  1.4, 1.34};
-  return table_lookup(m, c, 14, std::abs(mc));
+  const double a = std::abs(mc);
+  if (separation == CrossflowSeparation::turbulent && a < 1.0) {
+    // A turbulent boundary layer separates late, as on a cylinder at transcritical Reynolds
+    // numbers: 0.7, constant from Re = 3.5e6 (Roshko, "Experiments on the flow past a
+    // circular cylinder at very high Reynolds number", J. Fluid Mech. 10, 1961). That holds
+    // below the cylinder's critical Mach number, 0.395 (sonic flow first reached on its
+    // shoulders: C_p,min = -3 of potential flow by the Karman-Tsien rule); above it shocks fix
+    // the separation, and from Mach 1 Gowen & Perkins found no Reynolds-number effect. Between
+    // the two the coefficient is taken on the straight line to their 2.1 at Mach 1.
+    constexpr double m_crit = 0.395, transcritical = 0.7;
+    if (a <= m_crit) return transcritical;
+    return transcritical + (2.1 - transcritical) * (a - m_crit) / (1.0 - m_crit);
+  }
+  return table_lookup(m, c, 14, a);
 }
 
 double crossflow_length_factor(double fineness) {
@@ -272,6 +286,9 @@ SemiEmpiricalAero::SemiEmpiricalAero(const Airframe& airframe, const AeroModelOp
       roughness_(airframe.roughness) {
   if (!(diameter_ > 0.0) || !(body_.length > 0.0))
     throw InputError("the aerodynamic model needs a body of positive length and diameter");
+  if (!(options.fin_cl_max > 0.0 && options.fin_cl_max < 10.0))
+    throw InputError("the fins' maximum section lift coefficient must be in (0, 10), got " +
+                     std::to_string(options.fin_cl_max));
   // Body components of the linear normal force. Nose: slender-body CN_a = 2 A_base / A_ref, CP
   // at L - V / A_base (Barrowman 1967, eqs. 3-64 and 3-66).
   const double r_nose = body_.nose.base_radius;
@@ -452,6 +469,12 @@ SemiEmpiricalAero::MachState SemiEmpiricalAero::mach_state(double mach) const {
     // wing theory), C_dc = 1.98 of the flat plate broadside to the stream (Hoerner, "Fluid-
     // Dynamic Drag", 1965, p. 3-16); it fades out through the transonic range.
     a.kv = (1.0 - w) * 1.98 * f.g.area / area_ * f.count_factor;
+    // Stall: the circulatory lift of a panel stops at the section's maximum lift coefficient
+    // (lifting-line view: the sections of a finite panel carry its own lift coefficient, so
+    // a panel of lower aspect ratio and slope stalls at a larger angle). Leading-edge stall is
+    // a subsonic phenomenon: the limit fades out with the subsonic terms.
+    a.circ_max = w < 1.0 ? options_.fin_cl_max * f.g.area / area_ / (1.0 - w)
+                         : std::numeric_limits<double>::infinity();
     // Busemann's second- and third-order terms (Barrowman 1967; OpenRocket technical
     // documentation eq. 3.41), taken at Mach 1.5 and above where the expansion holds.
     const BusemannCoefficients bk = busemann_coefficients(std::max(m, 1.5));
@@ -492,6 +515,27 @@ double SemiEmpiricalAero::downwash_gradient(double mach, std::size_t set) const 
   return mach_state(mach).fins.at(set).eps;
 }
 
+double SemiEmpiricalAero::panel_load(const FinSetModel& f, const FinAtMach& m, double sl) const {
+  // The equivalent angle of attack (Hemsch & Nielsen, "Equivalent angle-of-attack method for
+  // estimating nonlinear aerodynamics of missile fins", J. Spacecraft Rockets 20, 1983; the
+  // method of Missile DATCOM): the body's upwash multiplies the cross-flow velocity normal to
+  // the panel by K_W(B) while the axial velocity is unchanged, so the panel meets its local
+  // flow at tan(a_eq) = K_W(B) tan(a), in the dynamic pressure q (cos^2 a + K_W(B)^2 sin^2 a),
+  // and carries the panel-alone normal force of that angle. At small angles this is
+  // K_W(B) CN_a1 a (NACA Report 1307); the cross-flow term grows as (K_W(B) sin a)^2.
+  const double s = std::min(std::abs(sl), 1.0), c = std::sqrt(1.0 - s * s);
+  const double w = f.kwb * s;  // normal velocity over V
+  const double q = c * c + w * w;
+  const double root = std::sqrt(q);
+  const double se = w / root, ce = c / root;  // sine and cosine of a_eq
+  // Panel alone to 90 deg: the circulatory lift CN_a1 sin cos up to the stall limit, plus the
+  // cross-flow (or, supersonic, Busemann's higher-order) terms. Past 45 deg the circulatory
+  // part falls with sin cos, so a panel broadside to the stream has the flat plate's 1.98.
+  const double circulatory = std::min(m.cna1 * se * ce, m.circ_max);
+  const double load = circulatory + (m.kv + m.k2) * se * se + m.k3 * se * se * se;
+  return std::copysign(q * load, sl);
+}
+
 SemiEmpiricalAero::Loads SemiEmpiricalAero::loads(const MachState& s, double alpha_t, double dy,
                                                   double dz) const {
   // dy, dz: unit vector of the cross-flow velocity (v, w) in body axes; the body's normal
@@ -508,14 +552,17 @@ SemiEmpiricalAero::Loads SemiEmpiricalAero::loads(const MachState& s, double alp
   // Body potential terms of Jorgensen (NASA TR R-474, eq. 1): CN_a sin(2a) cos(a/2) / 2.
   for (const auto& c : body_components_)
     add(c.cn_alpha * 0.5 * std::sin(2.0 * a) * std::cos(0.5 * a), c.x_cp);
-  // Body cross-flow at the planform centroid.
-  const double viscous = s.crossflow_k * crossflow_drag_coefficient(s.mach * sa) * sa * sa;
+  // Body cross-flow at the planform centroid (Jorgensen, NASA TR R-474, eq. 1), with the
+  // cross-flow drag coefficient of the cross-flow Mach number and the separation.
+  const double viscous =
+      s.crossflow_k * crossflow_drag_coefficient(s.mach * sa, options_.crossflow) * sa * sa;
   add(viscous, body_.planform_centroid);
   out.body_viscous = viscous;
   // Fin panels: each sees the cross-flow component normal to it, reduced by the downwash of
-  // the sets ahead, and carries CN_a1 sin(a) cos(a) + C_dc sin^2(a) (subsonic) or Busemann's
-  // expansion (supersonic) times the fin-body factors: K_W(B) on the panel, K_B(W) carried
-  // over onto the body at the same station (Jorgensen, NASA TR R-474, wing-body method).
+  // the sets ahead, and carries the panel load of panel_load() at its equivalent angle of
+  // attack; the body carries the lift K_B(W) / K_W(B) times the panel's over onto itself at
+  // the same station (the equivalent-angle-of-attack method, Hemsch & Nielsen, J. Spacecraft
+  // Rockets 20, 1983; at small angles K_W(B) + K_B(W) of NACA Report 1307).
   // Panel normal n_i = (cos phi_i, sin phi_i). Three or more evenly spaced fins are taken as
   // axisymmetric: their panels are summed in the pitch plane (the cross-flow toward -z with
   // the fins at their roll angles, the orientation Missile DATCOM's PHI = 0 runs use) and the
@@ -530,16 +577,14 @@ SemiEmpiricalAero::Loads SemiEmpiricalAero::loads(const MachState& s, double alp
     for (std::size_t i = 0; i < f.cos_phi.size(); ++i) {
       const double cn = ey * f.cos_phi[i] + ez * f.sin_phi[i];
       const double sl = sa * cn * (1.0 - m.eps);  // sine of the panel's own angle
-      const double cl = std::sqrt(std::max(1.0 - sl * sl, 0.0));
-      const double alone =
-          m.cna1 * sl * cl + (m.kv + m.k2) * sl * std::abs(sl) + m.k3 * sl * sl * sl;
-      const double panel = (f.kwb + f.kbw) * alone;
+      const double on_panel = panel_load(f, m, sl);
+      const double panel = on_panel * (1.0 + f.kbw / f.kwb);
       // Force -n_i * panel: CN = -F_z = sin(phi) panel, CY = F_y = -cos(phi) panel.
       fn += f.sin_phi[i] * panel;
       fy -= f.cos_phi[i] * panel;
       // Rolling moment of the panel's own load at its spanwise centre, -y_cp F / l (a load
       // lifting a starboard panel rolls to port); the carried-over lift acts on the axis.
-      roll -= f.y_cp * f.kwb * alone / diameter_;
+      roll -= f.y_cp * on_panel / diameter_;
       // Beyond the small-angle value (K_W(B) + K_B(W)) CN_a1 sin(a).
       beyond += (f.sin_phi[i] * ez - f.cos_phi[i] * ey) * (panel - (f.kwb + f.kbw) * m.cna1 * sl);
     }

@@ -2,7 +2,8 @@
 // caliber's semi-empirical aerodynamics of a finned rocket (its replacement for Missile
 // DATCOM) from Mach 0 to kMaxMach and angles of attack to 30 deg and beyond: normal force and
 // centre of pressure by components (nose, transitions, body cross-flow, each fin set with its
-// interference, non-linear panel lift and the downwash of forward sets), the zero-lift drag
+// interference at the panels' equivalent angle of attack, non-linear panel lift and stall, and
+// the downwash of forward sets), the zero-lift drag
 // build-up with transonic and supersonic terms, damping derivatives, fin cant and roll, and
 // the 17 coefficient tables. Sources are cited at each formula in aero_model.cpp.
 #include <string>
@@ -74,9 +75,18 @@ struct BusemannCoefficients {
 };
 BusemannCoefficients busemann_coefficients(double mach);
 
-/// Cross-flow drag coefficient of a circular cylinder at the cross-flow Mach number
-/// (Gowen & Perkins, NACA TN 2960, 1953).
-double crossflow_drag_coefficient(double crossflow_mach);
+/// How the boundary layer separates in the body's cross-flow.
+enum class CrossflowSeparation {
+  turbulent,  ///< from a turbulent boundary layer, as the friction model assumes (default)
+  laminar,    ///< from a laminar boundary layer: subcritical cylinder values
+};
+
+/// Cross-flow drag coefficient of a circular cylinder at the cross-flow Mach number. Laminar
+/// separation: subcritical cylinders (Gowen & Perkins, NACA TN 2960, 1953), 1.2 at low speed.
+/// Turbulent: the transcritical cylinder, 0.7 (Roshko, J. Fluid Mech. 10, 1961), up to the
+/// cylinder's critical Mach number 0.395, then rising to Gowen & Perkins' 2.1 at Mach 1 (no
+/// Reynolds-number effect in their supersonic data), their curve above.
+double crossflow_drag_coefficient(double crossflow_mach, CrossflowSeparation separation);
 
 /// Jorgensen's finite-length factor eta of the body cross-flow at a fineness ratio
 /// (NASA TR R-474, 1977, fig. 2, after Goldstein's cylinder data).
@@ -95,6 +105,11 @@ struct AeroModelOptions {
   double site_altitude = 0.0;         ///< [m] where Reynolds numbers are taken
   double temperature_offset = 0.0;    ///< [K]
   double nozzle_exit_diameter = 0.0;  ///< [m]
+  CrossflowSeparation crossflow = CrossflowSeparation::turbulent;
+  /// Maximum lift coefficient of the fin sections: the panels' circulatory lift stops growing
+  /// there (stall). Thin flat plates and thin symmetric sections at the Reynolds numbers of
+  /// rocket fins (1e5 to 1e6) reach 0.8 to 1.1; 0.9 is the middle of that range.
+  double fin_cl_max = 0.9;
 };
 
 class SemiEmpiricalAero {
@@ -162,7 +177,8 @@ class SemiEmpiricalAero {
   // What the normal-force model needs at one Mach number.
   struct FinAtMach {
     double cna1 = 0.0;          // one panel alone, linear, on A_ref [1/rad]
-    double kv = 0.0;            // vortex-lift coefficient (subsonic, fading out through Mach 1)
+    double kv = 0.0;            // cross-flow coefficient (subsonic, fading out through Mach 1)
+    double circ_max = 0.0;      // stall: largest circulatory load of a panel, on A_ref
     double k2 = 0.0, k3 = 0.0;  // Busemann second- and third-order terms (fading in)
     double x_cp = 0.0;          // [m]
     double eps = 0.0;           // downwash gradient from the sets ahead
@@ -182,6 +198,9 @@ class SemiEmpiricalAero {
   // Forces at total angle of attack alpha_t, cross-flow direction (cy, cz) (unit vector).
   Loads loads(const MachState& s, double alpha_t, double dir_y, double dir_z) const;
   double panel_cna(const FinSetModel& f, double m) const;
+  // Normal force of one panel in presence of the body (on A_ref, without the carry-over),
+  // at the sine `sl` of its own geometric angle of attack (signed).
+  double panel_load(const FinSetModel& f, const FinAtMach& m, double sl) const;
   double panel_x_cp(const FinSetModel& f, double m) const;
   double skin_friction(double reynolds, double mach, double length) const;
 
