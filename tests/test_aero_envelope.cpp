@@ -401,6 +401,49 @@ TEST_CASE("Rail buttons and a launch lug are drag items", "[aero][drag]") {
         1.1 * SemiEmpiricalAero(skyward(), AeroModelOptions{}).drag(0.8, false).body_friction);
 }
 
+TEST_CASE("Fin planform centroid: closed forms against strip integration", "[aero][geometry]") {
+  // The chordwise centroid int (LE + c/2) c dy / A by 20000 strips, against the closed forms
+  // of geometry.cpp, for a swept trapezoid and an ellipse; and against the centre Missile
+  // DATCOM prints for a panel's non-linear normal force on the Exocet deck
+  // (exocet_leading_zero_format/for006.dat, "CENTER OF PRESSURE FOR NON-LINEAR CN"). Its tail
+  // (root 0.2144, tip 0.1379, span 0.296, SWEEP 0 at STA 1: a straight trailing edge, so the
+  // leading edge is offset 0.0765; DATCOM's linear centre, 0.0775 m aft of the root, agrees
+  // with that reading): -4.07983 cal from XCG 3.243 is 0.12494 m aft of XLE 4.546. DATCOM
+  // prints five decimals of a caliber (3.5e-6 m): 1e-4 is the comparison's resolution.
+  auto strips = [](const FinGeometry& g) {
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      const double y = (i + 0.5) * g.span / 20000;
+      num += (g.leading_edge(y) + 0.5 * g.chord(y)) * g.chord(y);
+      den += g.chord(y);
+    }
+    return num / den;
+  };
+  FinSet t;
+  t.root_chord = 0.2144;
+  t.tip_chord = 0.1379;
+  t.span = 0.296;
+  t.sweep_length = 0.0765;
+  const FinGeometry tail = make_fin_geometry(t, MacIntegration::exact);
+  CHECK(tail.area_centroid == Approx(0.12494).epsilon(1e-4));
+  CHECK(tail.area_centroid == Approx(strips(tail)).epsilon(1e-7));
+  // The same deck's wing (root 0.146, tip 0.111, span 0.375, leading edge swept 34 deg from
+  // XLE 2.809): DATCOM's non-linear centre 0.71035 cal ahead of XCG 3.243 (LREF 0.35), at
+  // every Mach of the deck, is 0.18538 m aft of the root leading edge.
+  FinSet w;
+  w.root_chord = 0.146;
+  w.tip_chord = 0.111;
+  w.span = 0.375;
+  w.sweep_length = 0.375 * std::tan(deg_to_rad(34.0));
+  CHECK(make_fin_geometry(w, MacIntegration::exact).area_centroid ==
+        Approx(3.243 - 0.71035 * 0.35 - 2.809).epsilon(1e-4));
+  FinSet e = t;
+  e.shape = FinShape::elliptical;
+  e.sweep_length = 0.05;
+  const FinGeometry ell = make_fin_geometry(e, MacIntegration::exact);
+  CHECK(ell.area_centroid == Approx(strips(ell)).epsilon(1e-5));  // the sqrt edge converges slowly
+}
+
 TEST_CASE("Elliptical fins: planform integrals in closed form", "[aero][geometry]") {
   // Ellipse of root chord c and span s: A = pi c s / 4, MAC = 8 c / (3 pi) at 4 s / (3 pi).
   FinSet e;

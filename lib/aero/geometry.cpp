@@ -158,6 +158,18 @@ FinGeometry make_fin_geometry(const FinSet& f, MacIntegration mac) {
     g.mac_lead = lead / area;
     g.mac_span = span / area;
   }
+  // Chordwise centroid of the planform, int (LE + c/2) c dy / A: for the trapezoid with
+  // d = c_t - c_r, [L (c_r/2 + d/3) + (c_r^2 + c_r d + d^2/3)/2] / ((c_r + c_t)/2), L the
+  // sweep length; for the ellipse the straight mid-chord line at the area's span station
+  // 4 s / (3 pi), L 4 / (3 pi) + c_r / 2.
+  if (f.shape == FinShape::elliptical) {
+    g.area_centroid = g.sweep_length * 4.0 / (3.0 * kPi) + 0.5 * cr;
+  } else {
+    const double d = ct - cr;
+    g.area_centroid =
+        (g.sweep_length * (0.5 * cr + d / 3.0) + 0.5 * (cr * cr + cr * d + d * d / 3.0)) /
+        (0.5 * (cr + ct));
+  }
   // The ellipse's mid-chord line is straight (offset sweep_length at the tip).
   const double midchord_offset =
       f.shape == FinShape::elliptical ? g.sweep_length : g.sweep_length + 0.5 * (ct - cr);

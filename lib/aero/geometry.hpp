@@ -43,8 +43,9 @@ struct FinGeometry {
   double root_leading_edge = 0.0;                        ///< [m] aft of the nose tip
   double area = 0.0;                                     ///< [m^2] one fin's planform
   double mac_length = 0.0;                               ///< [m]
-  double mac_lead = 0.0;  ///< [m] MAC leading edge aft of the root leading edge
-  double mac_span = 0.0;  ///< [m] spanwise MAC station from the root
+  double mac_lead = 0.0;       ///< [m] MAC leading edge aft of the root leading edge
+  double mac_span = 0.0;       ///< [m] spanwise MAC station from the root
+  double area_centroid = 0.0;  ///< [m] chordwise centroid of the planform aft of the root LE
   double cos_midchord_sweep = 1.0;
   double cos_leading_edge_sweep = 1.0;
   FinEdges edges = FinEdges::rounded;
