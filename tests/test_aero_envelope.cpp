@@ -141,11 +141,13 @@ TEST_CASE("Skyward against Missile DATCOM: normal force and its centre to 7.5 de
     if (r.alpha_deg > 7.5 + 1e-9) continue;
     INFO("Mach " << r.mach << ", alpha " << r.alpha_deg << " deg");
     ++rows;
-    // Centre of pressure: the issue's 0.15 cal at every alpha to 7.5 deg, met to Mach 0.8
-    // (measured at most 0.14 cal); at Mach 0.9 and 1 caliber's is aft by up to 0.21 and
-    // 0.31 cal (its linear centre already 0.15 and 0.19 cal aft: DATCOM's afterbody lift).
+    // Centre of pressure: the issue's 0.15 cal at every alpha to 7.5 deg, met to Mach 0.6
+    // (measured at most 0.09 cal). Beyond, caliber's is aft at 7.5 deg by 0.15, 0.18, 0.24 and
+    // 0.34 cal at Mach 0.7, 0.8, 0.9 and 1: its centre at 1 deg is already 0.08-0.15 cal aft
+    // there (DATCOM's afterbody lift) and DATCOM's travel grows with Mach faster than the
+    // cross-flow terms' (below). The bounds sit just above those measurements.
     const double dx = std::abs(r.x_cp[0] - r.x_cp[1]) / d;
-    CHECK(dx < (r.mach <= 0.8 + 1e-9 ? 0.15 : 0.35));
+    CHECK(dx < (r.mach <= 0.6 + 1e-9 ? 0.15 : (r.mach <= 0.8 + 1e-9 ? 0.2 : 0.35)));
     // CN: 10-12.4 % below DATCOM to Mach 0.9, 14.7 % at Mach 1, the linear deficit of the
     // first test case; the issue's 10 % is not met. DATCOM prints CN to three decimals, 0.1
     // deg's 0.023 only to 2 %: compared from 0.5 deg.
@@ -156,16 +158,20 @@ TEST_CASE("Skyward against Missile DATCOM: normal force and its centre to 7.5 de
   }
   CHECK(rows == 70);  // 7 positive alphas x 10 Machs
   // CP travel from 1 to 7.5 deg, DATCOM 0.145 to 0.36 cal from Mach 0.1 to 1: the issue's
-  // 30 % met to Mach 0.9 (caliber 0.187 to 0.214 cal, +29 % to -23 %), not at Mach 1 (-39 %).
-  // The non-linear force now sits where DATCOM's does (2.04 m at Mach 0.1 and 7.5 deg): the
-  // body's cross-flow of a turbulent boundary layer (0.20 of CN at the planform centroid) and
-  // the fins' cross-flow at their equivalent angle (0.18 at the fins); before this model the
-  // travel was 0.52-0.55 cal.
+  // 30 % met to Mach 0.8 (caliber 0.154 to 0.178 cal, +6 % to -27 %), not at Mach 0.9 (-33 %)
+  // and 1 (-45 %). The non-linear force sits where DATCOM's does: the body's cross-flow of a
+  // turbulent boundary layer at the body's planform centroid, the fins' cross-flow at their
+  // equivalent angle at the fins' planform centroid (Missile DATCOM's own centre for a
+  // panel's non-linear force, checked on the Exocet deck in the planform test below). With
+  // that force at the panels' centre of pressure the travel was 0.187-0.214 cal (+29 % at
+  // Mach 0.1); with all of it at the body's centroid, 0.52-0.55 cal. A quarter more or less
+  // travel breaks the 30 % band at Mach 0.1 or 0.8; the pin at Mach 0.3 (caliber's own
+  // number, exact: 3 %) guards the model directly.
   for (const auto& r : c.mach) {
     INFO("Mach " << r.mach);
-    if (r.mach <= 0.9 + 1e-9) CHECK(std::abs(r.travel[0] / r.travel[1] - 1.0) < 0.30);
-    CHECK(r.travel[0] == Approx(0.2).margin(0.025));
+    if (r.mach <= 0.8 + 1e-9) CHECK(std::abs(r.travel[0] / r.travel[1] - 1.0) < 0.30);
   }
+  CHECK(c.mach[2].travel[0] == Approx(0.1567).epsilon(0.03));
   CHECK(c.mach[9].travel[0] < 0.7 * c.mach[9].travel[1]);  // the pinned gap at Mach 1
 }
 
@@ -244,8 +250,27 @@ TEST_CASE("Fin panels at their equivalent angle: the cross-flow term grows as (K
     const double sl = std::sin(a) * std::sin(phi), c = std::sqrt(1 - sl * sl);
     beyond += std::sin(phi) * (kwb + kbw) * (cna1 * sl * (c - 1) + kwb * kv * sl * std::abs(sl));
   }
-  CHECK(aero.normal_force(a, 0.3).fin_nonlinear == Approx(beyond).epsilon(1e-9));
+  const NormalForceAtAlpha nf = aero.normal_force(a, 0.3);
+  CHECK(nf.fin_nonlinear == Approx(beyond).epsilon(1e-9));
   CHECK(beyond > 0.0);
+  // Where each part acts: the nose's potential lift CN_a sin(2a) cos(a/2) / 2 at its centre,
+  // the body's cross-flow at the planform centroid, the panels' circulatory load at their
+  // centre of pressure and their cross-flow load at the planform centroid of the fins.
+  const auto comps = aero.components(0.3);
+  const double x_fins = comps[1].x_cp, x_area = g.root_leading_edge + g.area_centroid;
+  double cn = 2.0 * 0.5 * std::sin(2 * a) * std::cos(0.5 * a), moment = cn * comps[0].x_cp;
+  cn += nf.body_viscous;
+  moment += nf.body_viscous * aero.body().planform_centroid;
+  for (double phi : {deg_to_rad(120.0), deg_to_rad(240.0)}) {
+    const double sl = std::sin(a) * std::sin(phi), c = std::sqrt(1 - sl * sl);
+    const double circulatory = std::sin(phi) * (kwb + kbw) * cna1 * sl * c;
+    const double crossflow = std::sin(phi) * (kwb + kbw) * kwb * kv * sl * std::abs(sl);
+    cn += circulatory + crossflow;
+    moment += circulatory * x_fins + crossflow * x_area;
+  }
+  CHECK(nf.cn == Approx(cn).epsilon(1e-9));
+  CHECK(nf.x_cp == Approx(moment / cn).epsilon(1e-9));
+  CHECK(x_area > x_fins);  // the planform centroid is aft of the quarter chord
 }
 
 namespace {

@@ -464,6 +464,7 @@ SemiEmpiricalAero::MachState SemiEmpiricalAero::mach_state(double mach) const {
     FinAtMach a;
     a.cna1 = panel_cna(f, m) * f.count_factor;
     a.x_cp = panel_x_cp(f, m);
+    a.x_area = f.g.root_leading_edge + f.g.area_centroid;
     // Non-linear panel lift: the panels' own viscous cross-flow, C_dc sin^2(a) on their area
     // (Jorgensen's wing term, NASA TR R-474, 1977, after Flax & Lawrence's low-aspect-ratio
     // wing theory), C_dc = 1.98 of the flat plate broadside to the stream (Hoerner, "Fluid-
@@ -515,7 +516,8 @@ double SemiEmpiricalAero::downwash_gradient(double mach, std::size_t set) const 
   return mach_state(mach).fins.at(set).eps;
 }
 
-double SemiEmpiricalAero::panel_load(const FinSetModel& f, const FinAtMach& m, double sl) const {
+SemiEmpiricalAero::PanelLoad SemiEmpiricalAero::panel_load(const FinSetModel& f, const FinAtMach& m,
+                                                           double sl) const {
   // The equivalent angle of attack (Hemsch & Nielsen, "Equivalent angle-of-attack method for
   // estimating nonlinear aerodynamics of missile fins", J. Spacecraft Rockets 20, 1983; the
   // method of Missile DATCOM): the body's upwash multiplies the cross-flow velocity normal to
@@ -531,9 +533,15 @@ double SemiEmpiricalAero::panel_load(const FinSetModel& f, const FinAtMach& m, d
   // Panel alone to 90 deg: the circulatory lift CN_a1 sin cos up to the stall limit, plus the
   // cross-flow (or, supersonic, Busemann's higher-order) terms. Past 45 deg the circulatory
   // part falls with sin cos, so a panel broadside to the stream has the flat plate's 1.98.
+  // The cross-flow pressure is uniform over the panel: its force acts at the planform's
+  // centroid, where Missile DATCOM's equivalent-angle method puts a panel's non-linear normal
+  // force (Exocet deck, exocet_leading_zero_format/for006.dat: 2.994 m and 4.671 m for the
+  // wing and the tail at every Mach, their planform centroids to 1e-4).
   const double circulatory = std::min(m.cna1 * se * ce, m.circ_max);
-  const double load = circulatory + (m.kv + m.k2) * se * se + m.k3 * se * se * se;
-  return std::copysign(q * load, sl);
+  PanelLoad out;
+  out.at_cp = std::copysign(q * (circulatory + m.k2 * se * se + m.k3 * se * se * se), sl);
+  out.at_centroid = std::copysign(q * m.kv * se * se, sl);
+  return out;
 }
 
 SemiEmpiricalAero::Loads SemiEmpiricalAero::loads(const MachState& s, double alpha_t, double dy,
@@ -573,30 +581,39 @@ SemiEmpiricalAero::Loads SemiEmpiricalAero::loads(const MachState& s, double alp
     const FinAtMach& m = s.fins[j];
     const bool axisymmetric = f.g.count >= 3;
     const double ey = axisymmetric ? 0.0 : dy, ez = axisymmetric ? 1.0 : dz;
-    double fn = 0.0, fy = 0.0, roll = 0.0, beyond = 0.0;  // in the (ey, ez) frame
+    // Panel loads in the (ey, ez) frame: [0] at the centre of pressure, [1] at the centroid.
+    double fn[2] = {0.0, 0.0}, fy[2] = {0.0, 0.0};
+    double roll = 0.0, beyond = 0.0;
+    const double carry = 1.0 + f.kbw / f.kwb;
     for (std::size_t i = 0; i < f.cos_phi.size(); ++i) {
       const double cn = ey * f.cos_phi[i] + ez * f.sin_phi[i];
       const double sl = sa * cn * (1.0 - m.eps);  // sine of the panel's own angle
-      const double on_panel = panel_load(f, m, sl);
-      const double panel = on_panel * (1.0 + f.kbw / f.kwb);
-      // Force -n_i * panel: CN = -F_z = sin(phi) panel, CY = F_y = -cos(phi) panel.
-      fn += f.sin_phi[i] * panel;
-      fy -= f.cos_phi[i] * panel;
+      const PanelLoad on_panel = panel_load(f, m, sl);
+      const double panel[2] = {on_panel.at_cp * carry, on_panel.at_centroid * carry};
+      for (int k = 0; k < 2; ++k) {
+        // Force -n_i * panel: CN = -F_z = sin(phi) panel, CY = F_y = -cos(phi) panel.
+        fn[k] += f.sin_phi[i] * panel[k];
+        fy[k] -= f.cos_phi[i] * panel[k];
+      }
       // Rolling moment of the panel's own load at its spanwise centre, -y_cp F / l (a load
       // lifting a starboard panel rolls to port); the carried-over lift acts on the axis.
-      roll -= f.y_cp * on_panel / diameter_;
+      roll -= f.y_cp * (on_panel.at_cp + on_panel.at_centroid) / diameter_;
       // Beyond the small-angle value (K_W(B) + K_B(W)) CN_a1 sin(a).
-      beyond += (f.sin_phi[i] * ez - f.cos_phi[i] * ey) * (panel - (f.kwb + f.kbw) * m.cna1 * sl);
+      beyond += (f.sin_phi[i] * ez - f.cos_phi[i] * ey) *
+                (panel[0] + panel[1] - (f.kwb + f.kbw) * m.cna1 * sl);
     }
-    if (axisymmetric) {
-      add(fn, m.x_cp);  // along -(dy, dz)
-    } else {
-      out.cn += fn;
-      out.cy += fy;
-      out.cn_x += fn * m.x_cp;
-      out.cy_x += fy * m.x_cp;
-      out.cll += roll;
+    const double x[2] = {m.x_cp, m.x_area};
+    for (int k = 0; k < 2; ++k) {
+      if (axisymmetric) {
+        add(fn[k], x[k]);  // along -(dy, dz)
+      } else {
+        out.cn += fn[k];
+        out.cy += fy[k];
+        out.cn_x += fn[k] * x[k];
+        out.cy_x += fy[k] * x[k];
+      }
     }
+    if (!axisymmetric) out.cll += roll;
     out.fin_nonlinear += beyond;
   }
   return out;

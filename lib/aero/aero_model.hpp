@@ -180,7 +180,8 @@ class SemiEmpiricalAero {
     double kv = 0.0;            // cross-flow coefficient (subsonic, fading out through Mach 1)
     double circ_max = 0.0;      // stall: largest circulatory load of a panel, on A_ref
     double k2 = 0.0, k3 = 0.0;  // Busemann second- and third-order terms (fading in)
-    double x_cp = 0.0;          // [m]
+    double x_cp = 0.0;          // [m] of the circulatory (and supersonic pressure) load
+    double x_area = 0.0;        // [m] planform centroid, where the cross-flow term acts
     double eps = 0.0;           // downwash gradient from the sets ahead
     double eps_x = 0.0;         // [m] sum of each forward set's share of eps times its x_cp
   };
@@ -199,8 +200,12 @@ class SemiEmpiricalAero {
   Loads loads(const MachState& s, double alpha_t, double dir_y, double dir_z) const;
   double panel_cna(const FinSetModel& f, double m) const;
   // Normal force of one panel in presence of the body (on A_ref, without the carry-over),
-  // at the sine `sl` of its own geometric angle of attack (signed).
-  double panel_load(const FinSetModel& f, const FinAtMach& m, double sl) const;
+  // at the sine `sl` of its own geometric angle of attack (signed): the part acting at the
+  // panel's centre of pressure and the cross-flow part acting at its planform centroid.
+  struct PanelLoad {
+    double at_cp = 0.0, at_centroid = 0.0;
+  };
+  PanelLoad panel_load(const FinSetModel& f, const FinAtMach& m, double sl) const;
   double panel_x_cp(const FinSetModel& f, double m) const;
   double skin_friction(double reynolds, double mach, double length) const;
 
