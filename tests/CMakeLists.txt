@@ -24,11 +24,13 @@ add_executable(caliber_tests
   test_motor_files.cpp
   test_optimize.cpp
   test_ork.cpp
+  test_outputs.cpp
   test_report.cpp
   test_schema.cpp
   test_turbulence.cpp
   test_units.cpp)
-target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2 pugixml::pugixml)
+target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2 pugixml::pugixml
+  nlohmann_json::nlohmann_json)
 # Test data live in the repository: examples/motors holds real RASP curves (ThrustCurve.org
 # data as shipped in OpenRocket's database) and one malformed file.
 target_compile_definitions(caliber_tests PRIVATE CALIBER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
