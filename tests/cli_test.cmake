@@ -192,7 +192,7 @@ expect_run(2 "at most 5, got '1e300'" sim --set aerodynamics.cd_file=${fz}/drag/
 expect_run(2 "got 'inf'" sim --model 6dof --set aerodynamics.tables=${fz}/aero_tables/inf_cell.csv)
 expect_run(1 "the 6DOF state became non-finite in free flight" sim --model 6dof
            --set simulation.step=1)
-expect_run(1 "the integration became unstable, not the rocket" sim --model 6dof
+expect_run(1 "a shorter simulation.step or the dopri integrator" sim --model 6dof
            --set simulation.step=0.5)
 expect_run(0 "apogee above the site" sim --model 6dof --integrator dopri
            --set simulation.tolerance=1e-4)

@@ -433,8 +433,12 @@ TEST_CASE("A stable rocket at a too-long fixed step is not reported as tumbling"
     FAIL("RK4 at 0.5 s should diverge");
   } catch (const SimulationError& e) {
     const std::string what = e.what();
-    CHECK_THAT(what, Catch::Contains("the integration became unstable, not the rocket"));
-    CHECK_THAT(what, Catch::Contains("use a shorter simulation.step or the dopri integrator"));
+    // Either check may catch the divergence first (the oscillation's growth, or the state
+    // leaving the numbers when the large-alpha aerodynamics push it further): both name the
+    // step and the remedy, and neither blames the rocket.
+    CHECK_THAT(what, Catch::Contains("the integration became unstable, not the rocket") ||
+                         Catch::Contains("fixed step 0.5 s"));
+    CHECK_THAT(what, Catch::Contains("simulation.step") && Catch::Contains("dopri"));
     CHECK_THAT(what, !Catch::Contains("tumbles") && !Catch::Contains("statically unstable"));
   }
   // At 0.1 s (a tenth of the period) it flies to within 1 m of the 0.01 s apogee.
