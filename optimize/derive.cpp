@@ -7,8 +7,48 @@
 #include "sim/integrators.hpp"
 
 namespace caliber {
+namespace {
 
-RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm) {
+using Kind = Requirement::Kind;
+
+// The fins of one map point re-sized: the smallest meeting the margin requirements, or where
+// none does, the size at which the band's two violations are equal (phase one's choice for a
+// band narrower than the margin's spread: SM_min + SM_max = min + max).
+void resize_fins(const DesignProblem& p, MapPoint& pt, double d0) {
+  const DesignPoint at{pt.impulse, pt.empty_mass, d0, 1.0};
+  pt.fins = fin_window(p, at);
+  const RequirementsConfig& r = p.config().requirements;
+  const double lo = p.lower_bound(2), hi = p.upper_bound(2);
+  double size = pt.fins.lower;
+  if (pt.fins.empty) {
+    if (r.static_margin_max && std::isfinite(pt.fins.needs_at_least) &&
+        std::isfinite(pt.fins.allows_at_most)) {
+      const double mid = r.static_margin_min + *r.static_margin_max;
+      auto g = [&](double s) {
+        DesignPoint q = at;
+        q.fin_size = s;
+        const DesignEvaluation e = p.evaluate(q);
+        return e.margins.min.margin + e.margins.max.margin - mid;
+      };
+      const double a = pt.fins.allows_at_most, b = pt.fins.needs_at_least;
+      size = find_root(g, a, b, g(a), g(b));
+    } else if (std::isfinite(pt.fins.needs_at_least)) {
+      size = pt.fins.needs_at_least;
+    } else {
+      size = std::isfinite(pt.fins.allows_at_most) ? pt.fins.allows_at_most : hi;
+    }
+  }
+  if (!std::isfinite(size)) size = lo;
+  pt.resized_fin_size = size;
+  const DesignEvaluation e = p.evaluate({pt.impulse, pt.empty_mass, size, 1.0});
+  pt.resized_margin_min = e.margins.min.margin;
+  pt.resized_margin_max = e.margins.max.margin;
+  pt.resized_apogee = e.flight.apogee;
+}
+
+}  // namespace
+
+RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm, bool fins) {
   const OptimizationConfig& o = p.config().optimization;
   const RequirementsConfig& r = p.config().requirements;
   const double d0 = p.point(p.start()).fin_size;
@@ -22,22 +62,40 @@ RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm) {
     pt.impulse = impulse;
     pt.empty_mass = mass;
     try {
-      const DesignEvaluation e = p.evaluate({impulse, mass, d0});
+      const DesignEvaluation e = p.evaluate({impulse, mass, d0, 1.0});
       pt.apogee = e.flight.apogee;
       pt.max_mach = e.flight.max_mach;
       pt.rail_exit_speed = e.flight.rail_exit_speed;
+      pt.margin_min = e.margins.min.margin;
+      pt.margin_max = e.margins.max.margin;
     } catch (const SimulationError& err) {
       pt.error = err.what();
     }
     return pt;
   };
   for (double impulse : map.impulses) {
-    for (double mass : map.masses) map.grid.push_back(fly(impulse, mass));
+    for (double mass : map.masses) {
+      MapPoint pt = fly(impulse, mass);
+      if (fins && pt.error.empty()) {
+        try {
+          resize_fins(p, pt, d0);
+        } catch (const SimulationError& err) {
+          pt.fins.note = std::string("the fins could not be re-sized: ") + err.what();
+        }
+      }
+      map.grid.push_back(pt);
+    }
   }
   const double low = r.apogee - r.apogee_tolerance, high = r.apogee + r.apogee_tolerance;
   for (double impulse : map.impulses) {
     MassInterval iv;
     iv.impulse = impulse;
+    // The motor of this impulse as the design scales it (a curve with scaling: time keeps its
+    // thrust and stretches its burn; thrust or constant thrust keep the burn time).
+    const Config motor = p.design_config({impulse, p.config().rocket.mass.empty, d0, 1.0});
+    iv.thrust = motor.motor.average_thrust();
+    iv.burn_time = motor.motor.burn_time();
+    iv.propellant_mass = motor.motor.propellant_mass();
     auto apogee = [&](double m) {
       const MapPoint pt = fly(impulse, m);
       return pt.error.empty() ? pt.apogee : -1e9;  // a failed flight counts as too heavy
@@ -50,43 +108,90 @@ RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm) {
       iv.note = "above the band even at the heaviest mass";
     } else {
       // Apogee falls with mass: the band edges are single roots, found by bracketing.
-      iv.mass_min = a0 <= high ? m0
-                               : find_root([&](double m) { return apogee(m) - high; }, m0, m1,
-                                           a0 - high, a1 - high);
-      iv.mass_max = a1 >= low ? m1
-                              : find_root([&](double m) { return apogee(m) - low; }, m0, m1,
-                                          a0 - low, a1 - low);
+      iv.min_clipped = a0 <= high;
+      iv.max_clipped = a1 >= low;
+      iv.mass_min = iv.min_clipped ? m0
+                                   : find_root([&](double m) { return apogee(m) - high; }, m0, m1,
+                                               a0 - high, a1 - high);
+      iv.mass_max = iv.max_clipped ? m1
+                                   : find_root([&](double m) { return apogee(m) - low; }, m0, m1,
+                                               a0 - low, a1 - low);
+      if (iv.min_clipped) iv.note = "lower edge is the empty-mass bound";
+      if (iv.max_clipped) {
+        iv.note += std::string(iv.note.empty() ? "" : "; ") + "upper edge is the empty-mass bound";
+      }
     }
     map.intervals.push_back(iv);
   }
   return map;
 }
 
-std::vector<VerificationStep> verify_with_6dof(const Config& config, SolverKind solver,
-                                               double tolerance, int max_iterations) {
-  std::vector<VerificationStep> steps;
-  Config c = config;
-  const double target = config.requirements.apogee;
-  for (int k = 1; k <= max_iterations; ++k) {
-    VerificationStep s;
-    s.iteration = k;
-    s.target_2dof = c.requirements.apogee;
-    const DesignProblem problem(c);
-    s.solution = solve_design(problem, solver);
-    const DesignEvaluation e = problem.evaluate(s.solution.point);
-    s.apogee_2dof = e.flight.apogee;
-    const Config design = problem.design_config(s.solution.point);
+SixDofCheck check_with_6dof(const Config& design) {
+  SixDofCheck out;
+  out.crosswind = std::abs(design.wind.speed * std::sin(design.wind.heading));
+  try {
     const RigidBodyVehicle vehicle = RigidBodyVehicle::from_config(design);
     Flight6DOptions o = Flight6DOptions::from_config(design.simulation);
     o.integrator.method = Integrator::dopri;
     o.integrator.tolerance = 1e-7;
-    s.apogee_6dof = fly_6dof(vehicle, o).result.flight.apogee;
-    steps.push_back(s);
-    const double miss = s.apogee_6dof - target;
-    if (std::abs(miss) <= tolerance) break;
-    c.requirements.apogee -= miss;  // aim the 2DOF where the 6DOF lands on target
+    o.integrator.output_interval = 0.05;
+    o.record_trajectory = true;
+    const Flight6DOutput f = fly_6dof(vehicle, o);
+    out.result = f.result;
+    out.margins = six_dof_margins(vehicle, f.trajectory);
+  } catch (const SimulationError& e) {
+    out.error = e.what();
   }
-  return steps;
+  return out;
+}
+
+Verification verify_with_6dof(const Config& config, SolverKind solver, double tolerance,
+                              int max_iterations) {
+  Verification v;
+  Config c = config;
+  const RequirementsConfig& want = config.requirements;
+  for (int k = 1; k <= max_iterations; ++k) {
+    VerificationStep s;
+    s.iteration = k;
+    s.target_2dof = c.requirements.apogee;
+    s.margin_min_2dof = c.requirements.static_margin_min;
+    s.margin_max_2dof = c.requirements.static_margin_max;
+    s.solution = solve_requirements(c, solver);
+    const DesignProblem problem(c);
+    const DesignEvaluation e = problem.evaluate(s.solution.result.point);
+    s.apogee_2dof = e.flight.apogee;
+    v.six = check_with_6dof(problem.design_config(s.solution.result.point));
+    v.steps.push_back(s);
+    if (!v.six.error.empty()) break;
+    VerificationStep& last = v.steps.back();
+    last.apogee_6dof = v.six.result.flight.apogee;
+    // The 6DOF's differences from the 2DOF at the same design, applied to the 2DOF's target
+    // and band: the next design lands the 6DOF on the apogee target and inside the band (by
+    // kBandInset, so that the difference's own change between the passes does not put it a
+    // hair outside a band the design spans edge to edge).
+    const double miss = last.apogee_6dof - want.apogee;
+    const double d_min = v.six.margins.min.margin - e.margins.min.margin;
+    const double d_max = v.six.margins.max.margin - e.margins.max.margin;
+    const bool min_ok = v.six.margins.min.margin >= want.static_margin_min;
+    const bool max_ok =
+        !want.static_margin_max || v.six.margins.max.margin <= *want.static_margin_max;
+    // A least-violation design violates the band in the 2DOF already: only its apogee is
+    // corrected.
+    const bool correct_band = s.solution.feasible;
+    if (std::abs(miss) <= tolerance && ((min_ok && max_ok) || !correct_band)) break;
+    c.requirements.apogee -= miss;  // aim the 2DOF where the 6DOF lands on target
+    if (correct_band && !min_ok) {
+      c.requirements.static_margin_min = want.static_margin_min - d_min + kBandInset;
+    }
+    if (correct_band && !max_ok) {
+      c.requirements.static_margin_max = *want.static_margin_max - d_max - kBandInset;
+    }
+    if (c.requirements.static_margin_max &&
+        *c.requirements.static_margin_max <= c.requirements.static_margin_min) {
+      break;  // the 6DOF's margin spreads wider than the band: no correction helps
+    }
+  }
+  return v;
 }
 
 }  // namespace caliber

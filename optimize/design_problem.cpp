@@ -2,29 +2,171 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <limits>
 
 #include "lib/aero/aero_model.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/core/numbers.hpp"
+#include "lib/mass/mass_model.hpp"
 #include "sim/flight2d.hpp"
 
 namespace caliber {
 namespace {
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPhysicalWeight = 1e4;  // phase one's weight of a physical row
+
+std::string fmt(double x) { return format_number(x); }
+
+using Kind = Requirement::Kind;
+using Sense = Requirement::Sense;
+
+// The requirements whose margins the robust objective maximises; the others stay hard limits.
+bool in_robust_set(Kind k) {
+  return k == Kind::apogee || k == Kind::margin_min || k == Kind::margin_max ||
+         k == Kind::launch_wind;
 }
 
 }  // namespace
 
-DesignProblem::DesignProblem(const Config& config) : config_(config) {
+double Requirement::value(const DesignEvaluation& e) const {
+  switch (kind) {
+    case Kind::apogee:
+      return e.flight.apogee;
+    case Kind::margin_min:
+      return e.margins.min.margin;
+    case Kind::margin_max:
+      return e.margins.max.margin;
+    case Kind::launch_wind:
+      return e.sm_required_wind;
+    case Kind::max_mach:
+      return e.flight.max_mach;
+    case Kind::min_rail_exit_speed:
+      return e.flight.rail_exit_speed;
+    case Kind::max_acceleration:
+      return e.flight.max_acceleration;
+    case Kind::min_thrust_to_weight:
+      return e.thrust_to_weight;
+    case Kind::structure_mass:
+      return e.structure_slack;
+  }
+  return kNaN;
+}
+
+double Requirement::scaled(const DesignEvaluation& e) const {
+  const double v = value(e);
+  switch (sense) {
+    case Sense::target:
+    case Sense::at_most:
+      return (v - limit) / scale;
+    case Sense::at_least:
+      return (limit - v) / scale;
+  }
+  return kNaN;
+}
+
+bool Requirement::met(double v, double slack) const {
+  switch (sense) {
+    case Sense::target:
+      return std::abs(v - limit) <= scale * (1.0 + slack);
+    case Sense::at_least:
+      return v >= limit - slack * scale;
+    case Sense::at_most:
+      return v <= limit + slack * scale;
+  }
+  return false;
+}
+
+std::string Requirement::text() const {
+  const std::string u = unit.empty() ? "" : " " + unit;
+  switch (sense) {
+    case Sense::target:
+      return name + " " + fmt(limit) + " +- " + fmt(scale) + u;
+    case Sense::at_least:
+      return name + " >= " + fmt(limit) + u;
+    case Sense::at_most:
+      return name + " <= " + fmt(limit) + u;
+  }
+  return name;
+}
+
+// What the empty mass leaves for the parts that scale with it (DesignEvaluation), and the
+// mass of those parts at the nominal scale; NaN when the masses are given values.
+struct StructureSlack {
+  double slack = kNaN;      // [kg]
+  double scalable = kNaN;   // [kg] structure (adjust: structure) or every part (ballast)
+};
+
+StructureSlack structure_slack(const MassModelParameters& p) {
+  StructureSlack out;
+  if (!p.empty_mass || (p.empty.all() && p.empty_mass)) return out;
+  MassModelParameters parts_only = p;
+  parts_only.empty_mass.reset();
+  double total = 0.0, structure = 0.0;
+  for (const MassComponent& c : dry_parts(parts_only)) {
+    total += c.mass;
+    if (c.role == MassRole::structure) structure += c.mass;
+  }
+  const double target =
+      *p.empty_mass + (p.scope == EmptyMassScope::without_motor_case ? p.motor.case_mass : 0.0);
+  if (p.adjust == EmptyMassAdjust::structure) {
+    out.slack = target - (total - structure);
+    out.scalable = structure;
+  } else {
+    out.slack = target - total;
+    out.scalable = total;
+  }
+  return out;
+}
+
+std::vector<Requirement> design_requirements(const Config& config) {
+  const RequirementsConfig& r = config.requirements;
+  std::vector<Requirement> out;
+  out.push_back({Kind::apogee, Sense::target, "apogee", r.apogee, r.apogee_tolerance, "m"});
+  out.push_back({Kind::margin_min, Sense::at_least, "static margin over the ascent",
+                 r.static_margin_min, 1.0, "cal"});
+  if (r.static_margin_max) {
+    out.push_back({Kind::margin_max, Sense::at_most, "static margin over the ascent",
+                   *r.static_margin_max, 1.0, "cal"});
+  }
+  if (r.min_launch_wind) {
+    out.push_back({Kind::launch_wind, Sense::at_least,
+                   "static margin at rail exit in a " + fmt(*r.min_launch_wind) + " m/s cross wind",
+                   r.launch_wind_margin, 1.0, "cal"});
+  }
+  out.push_back({Kind::max_mach, Sense::at_most, "max Mach", r.max_mach, r.max_mach, ""});
+  if (r.min_rail_exit_speed) {
+    out.push_back({Kind::min_rail_exit_speed, Sense::at_least, "rail-exit speed",
+                   *r.min_rail_exit_speed, *r.min_rail_exit_speed, "m/s"});
+  }
+  if (r.max_acceleration) {
+    out.push_back({Kind::max_acceleration, Sense::at_most, "max acceleration",
+                   *r.max_acceleration, *r.max_acceleration, "m/s^2"});
+  }
+  if (r.min_thrust_to_weight) {
+    out.push_back({Kind::min_thrust_to_weight, Sense::at_least, "thrust-to-weight",
+                   *r.min_thrust_to_weight, *r.min_thrust_to_weight, ""});
+  }
+  const StructureSlack s = structure_slack(config.mass_parameters());
+  if (!std::isnan(s.slack)) {
+    const bool ballast = config.rocket.mass.adjust == EmptyMassAdjust::ballast;
+    Requirement q{Kind::structure_mass, Sense::at_least,
+                  ballast ? "ballast (empty mass - the parts)"
+                          : "structure (empty mass - the fixed parts)",
+                  0.0, std::max(s.scalable, 1e-3), "kg"};
+    q.physical = true;
+    out.push_back(q);
+  }
+  return out;
+}
+
+DesignProblem::DesignProblem(const Config& config, ProblemOptions options)
+    : config_(config), options_(std::move(options)), requirements_(design_requirements(config)) {
   const OptimizationConfig& o = config.optimization;
   const FinConfig& f = config.rocket.fins;
   nominal_liftoff_mass_ = config.mass_model().loaded().mass;
   nominal_ = {config.motor.total_impulse(), config.rocket.mass.empty,
-              f.shape == FinShape::clipped_delta ? f.size : f.span};
+              f.shape == FinShape::clipped_delta ? f.size : f.span, 1.0};
   const VariableRange* ranges[3] = {&o.impulse, &o.empty_mass, &o.fin_size};
   for (int i = 0; i < 3; ++i) {
     lo_[i] = ranges[i]->min;
@@ -33,34 +175,103 @@ DesignProblem::DesignProblem(const Config& config) : config_(config) {
     const bool fixed_motor = i == 0 && !config.motor_spec.designable();
     if (!ranges[i]->frozen && !fixed_motor) free_.push_back(i);
   }
-  const RequirementsConfig& r = config.requirements;
-  if (robust()) {
-    for (const char* n :
-         {"apogee above the band's lower edge", "apogee below the band's upper edge",
-          "static margin at rail exit above the lower bound",
-          "static margin over the coast below the upper bound"}) {
-      constraint_info_.push_back({std::string("margin: ") + n, false});
+  // Fins larger than the body can carry are no design: the fin-size bound stops where the
+  // root chord reaches the aft end (fins at a fixed position) or the nose (fins flush aft).
+  {
+    const RocketConfig& rk = config.rocket;
+    const double room = f.flush_aft ? rk.length - rk.boattail_length - rk.nose.length
+                                    : rk.length - rk.boattail_length - f.position;
+    // (1e-9 short of touching, which the aerodynamic model's own check would reject by a
+    // rounding error)
+    const double fit = (1.0 - 1e-9) * (f.shape == FinShape::clipped_delta
+                                           ? 0.5 * room
+                                           : room * f.span / f.root_chord);
+    if (!(fit > lo_[2])) {
+      throw InputError("optimization.fin_size: no fin size in the bounds fits on the body: the "
+                       "root chord of the smallest (" + fmt(lo_[2]) + " m) already reaches " +
+                       (f.flush_aft ? "the nose" : "the aft end") + " (the largest that fits: " +
+                       fmt(fit) + " m)");
     }
-  } else {
-    constraint_info_.push_back({"apogee = " + fmt(r.apogee) + " m", true});
-    constraint_info_.push_back(
-        {"static margin at rail exit >= " + fmt(r.static_margin_min) + " cal", false});
-    constraint_info_.push_back(
-        {"static margin over the coast <= " + fmt(r.static_margin_max) + " cal", false});
+    if (fit < hi_[2]) {
+      notes_.push_back("the fin-size bound " + fmt(hi_[2]) + " m is lowered to " + fmt(fit) +
+                       " m: larger fins' root chords would reach " +
+                       (f.flush_aft ? "the nose" : "past the aft end"));
+      hi_[2] = fit;
+    }
   }
-  constraint_info_.push_back({"max Mach <= " + fmt(o.max_mach), false});
-  if (o.min_rail_exit_speed) {
-    constraint_info_.push_back(
-        {"rail-exit speed >= " + fmt(*o.min_rail_exit_speed) + " m/s", false});
+  lo_[3] = 0.0;
+  hi_[3] = 1.0;
+  if (options_.maximize_cg_travel_factor) free_.push_back(3);
+  // The linear centre of pressure is tabulated well past the Mach limit (a design beyond it
+  // is infeasible, and the curve goes on along its end slope).
+  margin_mach_ = std::clamp(2.0 * config.requirements.max_mach, 1.5, SemiEmpiricalAero::kMaxMach);
+  for (const Requirement& q : requirements_) {
+    if (q.kind == Kind::structure_mass) structure_floor_ = 1e-9 * q.scale;
   }
-  if (o.max_acceleration) {
-    constraint_info_.push_back(
-        {"max acceleration <= " + fmt(*o.max_acceleration) + " m/s^2", false});
+  const std::size_t n = requirements_.size();
+  if (!options_.relaxation.empty() && options_.relaxation.size() != n) {
+    throw InputError("design problem: " + std::to_string(options_.relaxation.size()) +
+                     " relaxations for " + std::to_string(n) + " requirements");
+  }
+  if (options_.relax_requirement >= static_cast<int>(n)) {
+    throw InputError("design problem: no requirement " +
+                     std::to_string(options_.relax_requirement + 1) + " to relax");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in_robust_set(requirements_[i].kind)) robust_rows_.push_back(static_cast<int>(i));
+  }
+  if (options_.formulation == Formulation::least_violation) return;  // bounds only
+  for (std::size_t i = 0; i < n; ++i) {
+    const Requirement& q = requirements_[i];
+    if (robust() && in_robust_set(q.kind)) {
+      if (q.sense == Sense::target) {
+        constraint_info_.push_back({"margin: apogee above the band's lower edge", false});
+        constraint_info_.push_back({"margin: apogee below the band's upper edge", false});
+      } else {
+        constraint_info_.push_back({"margin: " + q.text(), false});
+      }
+      continue;
+    }
+    const bool relaxed = static_cast<int>(i) == options_.relax_requirement;
+    if (q.sense == Sense::target && (relaxed || relaxation(i) > 0.0)) {
+      const std::string by = relaxed ? "r" : fmt(relaxation(i));
+      constraint_info_.push_back({"apogee above " + fmt(q.limit) + " m - " + by + " x " +
+                                      fmt(q.scale) + " m",
+                                  false});
+      constraint_info_.push_back({"apogee below " + fmt(q.limit) + " m + " + by + " x " +
+                                      fmt(q.scale) + " m",
+                                  false});
+    } else if (q.sense == Sense::target) {
+      constraint_info_.push_back({"apogee = " + fmt(q.limit) + " m", true});
+    } else {
+      std::string name = q.text();
+      if (relaxed) name += ", relaxed by r";
+      if (relaxation(i) > 0.0) name += ", relaxed by " + fmt(relaxation(i) * q.scale) + " " + q.unit;
+      constraint_info_.push_back({name, false});
+    }
   }
 }
 
+bool DesignProblem::robust() const {
+  return config_.optimization.objective == Objective::robust &&
+         options_.formulation == Formulation::optimize && options_.relax_requirement < 0 &&
+         !options_.maximize_cg_travel_factor;
+}
+
+int DesignProblem::extras() const {
+  return (robust() ? 1 : 0) + (options_.relax_requirement >= 0 ? 1 : 0);
+}
+
+double DesignProblem::relaxation(std::size_t i) const {
+  return options_.relaxation.empty() ? 0.0 : std::max(options_.relaxation[i], 0.0);
+}
+
+bool DesignProblem::is_free(int i) const {
+  return std::find(free_.begin(), free_.end(), i) != free_.end();
+}
+
 std::vector<std::string> DesignProblem::free_names() const {
-  static const char* names[3] = {"impulse", "empty_mass", "fin_size"};
+  static const char* names[4] = {"impulse", "empty_mass", "fin_size", "cg_travel_factor"};
   std::vector<std::string> out;
   for (int i : free_) out.push_back(names[i]);
   return out;
@@ -68,30 +279,76 @@ std::vector<std::string> DesignProblem::free_names() const {
 
 std::vector<double> DesignProblem::lower() const {
   std::vector<double> l(static_cast<std::size_t>(dimension()), 0.0);
-  if (robust()) l.back() = -2.0;
+  std::size_t k = free_.size();
+  if (robust()) l[k++] = -10.0;  // t: margins below -10 band units are not worth resolving
   return l;
 }
 
 std::vector<double> DesignProblem::upper() const {
   std::vector<double> u(static_cast<std::size_t>(dimension()), 1.0);
-  if (robust()) u.back() = 2.0;
+  std::size_t k = free_.size();
+  if (robust()) u[k++] = 2.0;
+  if (options_.relax_requirement >= 0) u[k++] = 100.0;  // r, in scaled units
   return u;
 }
 
-std::vector<double> DesignProblem::start() const {
+std::vector<double> DesignProblem::scaled(const DesignPoint& p) const {
+  const std::array<double, 4> v{p.impulse, p.empty_mass, p.fin_size, p.cg_travel_factor};
   std::vector<double> z;
-  for (int i : free_) z.push_back(std::clamp((nominal_[i] - lo_[i]) / (hi_[i] - lo_[i]), 0.0, 1.0));
-  if (robust()) z.push_back(0.0);
+  for (int i : free_) {
+    z.push_back(std::clamp((v[static_cast<std::size_t>(i)] - lo_[static_cast<std::size_t>(i)]) /
+                               (hi_[static_cast<std::size_t>(i)] - lo_[static_cast<std::size_t>(i)]),
+                           0.0, 1.0));
+  }
+  return z;
+}
+
+std::vector<double> DesignProblem::start() const {
+  DesignPoint p{nominal_[0], nominal_[1], nominal_[2], 1.0};
+  if (options_.start) p = *options_.start;
+  std::vector<double> z = scaled(p);
+  if (extras() == 0) return z;
+  // Extra variables where the start's own constraints hold: t at its smallest margin, r at
+  // its violation.
+  const std::size_t nf = z.size();
+  z.resize(static_cast<std::size_t>(dimension()), 0.0);
+  const std::vector<double> rows = this->rows(evaluate(point(z)));
+  std::size_t k = nf;
+  if (robust()) {
+    double t = 2.0;
+    for (int i : robust_rows_) {
+      const std::size_t row = static_cast<std::size_t>(i);
+      if (requirements_[row].sense == Sense::target) {
+        t = std::min({t, 1.0 + rows[row], 1.0 - rows[row]});
+      } else {
+        t = std::min(t, -(rows[row] - relaxation(row)));
+      }
+    }
+    z[k++] = std::clamp(t, -10.0, 2.0);
+  }
+  if (options_.relax_requirement >= 0) {
+    const std::size_t row = static_cast<std::size_t>(options_.relax_requirement);
+    const double b = requirements_[row].sense == Sense::target ? std::abs(rows[row]) : rows[row];
+    z[k++] = std::clamp(b, 0.0, 100.0);
+  }
   return z;
 }
 
 DesignPoint DesignProblem::point(const std::vector<double>& z) const {
-  std::array<double, 3> v = nominal_;
-  for (std::size_t k = 0; k < free_.size(); ++k) {
-    const int i = free_[k];
-    v[i] = lo_[i] + z[k] * (hi_[i] - lo_[i]);  // variables scaled to [0, 1]
+  std::array<double, 4> v = nominal_;
+  if (options_.start) {
+    // Variables the problem does not free stay where the start put them.
+    v = {options_.start->impulse, options_.start->empty_mass, options_.start->fin_size,
+         options_.start->cg_travel_factor};
   }
-  return {v[0], v[1], v[2]};
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(free_[k]);
+    // Variables scaled to [0, 1]; a solver's point a rounding beyond a bound (Ipopt relaxes
+    // its bounds by 1e-8) is taken at the bound.
+    v[i] = lo_[i] + std::clamp(z[k], 0.0, 1.0) * (hi_[i] - lo_[i]);
+  }
+  if (!config_.motor_spec.designable()) v[0] = nominal_[0];
+  return {v[0], v[1], v[2], v[3]};
 }
 
 Config DesignProblem::design_config(const DesignPoint& p) const {
@@ -104,7 +361,19 @@ Config DesignProblem::design_config(const DesignPoint& p) const {
     c.motor = config_.motor.scaled_to_impulse(
         p.impulse, config_.motor_spec.scaling == MotorScaling::time ? ImpulseScaling::time
                                                                     : ImpulseScaling::thrust);
-    if (!config_.motor_spec.file.empty()) c.motor_spec.total_impulse = p.impulse;
+    // The specification follows, so that the design file written from this configuration
+    // reads back to the same motor: a curve is rescaled to the impulse; a constant-thrust
+    // motor keeps which two of thrust, burn time and impulse it gives (and its Isp or its
+    // propellant mass, scaled).
+    MotorConfig& spec = c.motor_spec;
+    if (!spec.file.empty()) {
+      spec.total_impulse = p.impulse;
+    } else {
+      if (spec.thrust) spec.thrust = c.motor.average_thrust();
+      if (spec.burn_time) spec.burn_time = c.motor.burn_time();
+      if (spec.total_impulse) spec.total_impulse = p.impulse;
+    }
+    if (spec.propellant_mass) spec.propellant_mass = c.motor.propellant_mass();
     // A grain of the motor to be designed keeps its cross-section and aft face and grows
     // forward with the propellant; its case grows with it (lib/mass/mass_design.hpp).
     if (c.motor_spec.grain) {
@@ -142,90 +411,171 @@ DesignEvaluation DesignProblem::evaluate(const DesignPoint& p) const {
                           0.0);
   }
   const SemiEmpiricalAero aero = aero_model(c);
-  PointMassVehicle v = PointMassVehicle::from_config(c, aero, /*with_stability=*/false);
+  MassModelParameters mass = c.mass_parameters();
+  const StructureSlack slack = structure_slack(mass);
+  // A design whose empty mass cannot hold its fixed parts is flown with the structure at the
+  // floor (continuous there); the structure_mass row keeps the solvers away from it.
+  if (!std::isnan(slack.slack) && slack.slack < structure_floor_) {
+    *mass.empty_mass += structure_floor_ - slack.slack;
+  }
+  PointMassVehicle v = PointMassVehicle::from_config(c, aero, MassModel::build(mass),
+                                                     /*with_stability=*/false, margin_mach_);
+  v.margins.cg_travel_factor = p.cg_travel_factor;
   Flight2DOptions options = Flight2DOptions::from_config(c.simulation);
   // Fixed-step RK4: its outputs are smooth in the design (an adaptive step sequence is not),
   // which the finite-difference gradients need.
   options.integrator.method = Integrator::rk4;
+  const Flight2DOutput out = fly_2dof(v, options);
   DesignEvaluation e;
   e.point = p;
-  e.flight = fly_2dof(v, options).result;
-  const double alpha = std::atan2(config_.optimization.design_wind, e.flight.rail_exit_speed);
-  const double exit_mach = e.flight.rail_exit_speed /
-                           Atmosphere(c.site.temperature_offset).at(c.site.altitude).speed_of_sound;
-  const double burned = c.motor.burned_fraction(e.flight.rail_exit_time);
-  const double cg = v.mass.at(burned).cg;
-  e.sm_rail_exit = aero.static_margin(alpha, exit_mach, cg);
-  const double bo_mach =
-      e.flight.burnout_speed / Atmosphere(c.site.temperature_offset)
-                                   .at(c.site.altitude + e.flight.burnout_altitude)
-                                   .speed_of_sound;
-  e.sm_coast_max = aero.static_margin(0.0, bo_mach, v.mass.empty().cg);
+  e.flight = out.result;
+  e.margins = out.margins;
+  e.cg_empty = v.mass.empty().cg;
+  e.cg_loaded = e.cg_empty + p.cg_travel_factor * (v.mass.loaded().cg - e.cg_empty);
+  // The wind case (docs/models.md): at rail exit the loaded rocket meets a cross wind w at
+  // alpha = atan(w / V_rail exit), the airspeed sqrt(V^2 + w^2) setting the Mach number.
+  const MarginSample& x = e.margins.rail_exit;
+  const double speed = e.flight.rail_exit_speed;
+  auto wind_margin = [&](double w, double* alpha) {
+    const double a = std::atan2(w, speed);
+    if (alpha) *alpha = a;
+    return (aero.x_cp(a, x.mach * std::hypot(speed, w) / speed) - x.x_cg) / aero.diameter();
+  };
+  e.sm_design_wind = wind_margin(config_.optimization.design_wind, &e.alpha_design_wind);
+  const RequirementsConfig& r = config_.requirements;
+  e.sm_required_wind = r.min_launch_wind ? wind_margin(*r.min_launch_wind, nullptr) : kNaN;
   e.liftoff_mass = e.flight.liftoff_mass;
   e.thrust = c.motor.average_thrust();
   e.burn_time = c.motor.burn_time();
   e.propellant_mass = c.motor.propellant_mass();
+  e.thrust_to_weight = e.thrust / (e.liftoff_mass * c.site.gravity);
+  e.structure_slack = slack.slack;
+  if (c.rocket.mass.fin_density) {
+    const FinConfig& f = c.rocket.fins;
+    e.fin_mass = f.count * 0.5 * (f.root_chord + f.tip_chord) * f.span * f.thickness *
+                 *c.rocket.mass.fin_density;
+  }
   return e;
 }
 
-double DesignProblem::value(const DesignEvaluation& e, std::vector<double>& c) const {
-  const RequirementsConfig& r = config_.requirements;
-  const OptimizationConfig& o = config_.optimization;
-  const double band = r.static_margin_max - r.static_margin_min;
-  c.clear();
-  double f = 0.0;
-  if (robust()) {
-    // Every margin normalised: the apogee in tolerances, the static margin in band widths.
-    const double margins[4] = {
-        (e.flight.apogee - (r.apogee - r.apogee_tolerance)) / r.apogee_tolerance,
-        ((r.apogee + r.apogee_tolerance) - e.flight.apogee) / r.apogee_tolerance,
-        (e.sm_rail_exit - r.static_margin_min) / band,
-        (r.static_margin_max - e.sm_coast_max) / band};
-    const double t = t_;
-    for (double m : margins) c.push_back(t - m);
-    f = -t;
-  } else {
-    c.push_back((e.flight.apogee - r.apogee) / r.apogee_tolerance);
-    c.push_back((r.static_margin_min - e.sm_rail_exit) / band);
-    c.push_back((e.sm_coast_max - r.static_margin_max) / band);
-    f = o.objective == Objective::min_impulse ? e.point.impulse / nominal_[0]
-                                              : e.liftoff_mass / nominal_liftoff_mass_;
+std::vector<double> DesignProblem::rows(const DesignEvaluation& e) const {
+  std::vector<double> b;
+  b.reserve(requirements_.size());
+  for (const Requirement& q : requirements_) b.push_back(q.scaled(e));
+  return b;
+}
+
+DesignProblem::Base DesignProblem::base(const std::vector<double>& z) const {
+  const DesignEvaluation e = evaluate(point(z));
+  Base b;
+  b.rows = rows(e);
+  switch (config_.optimization.objective) {
+    case Objective::min_impulse:
+      b.objective = e.point.impulse / nominal_[0];
+      break;
+    case Objective::min_liftoff_mass:
+    case Objective::robust:  // phase two of an infeasible robust problem: the lightest
+      b.objective = e.liftoff_mass / nominal_liftoff_mass_;
+      break;
   }
-  c.push_back((e.flight.max_mach - o.max_mach) / o.max_mach);
-  if (o.min_rail_exit_speed)
-    c.push_back((*o.min_rail_exit_speed - e.flight.rail_exit_speed) / *o.min_rail_exit_speed);
-  if (o.max_acceleration)
-    c.push_back((e.flight.max_acceleration - *o.max_acceleration) / *o.max_acceleration);
-  return f;
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    if (free_[k] == 2) b.objective += kFinTieBreak * z[k];
+  }
+  return b;
+}
+
+double DesignProblem::assemble(const std::vector<double>& z, const Base& b,
+                               std::vector<double>& c) const {
+  c.clear();
+  const std::size_t n = requirements_.size();
+  if (options_.formulation == Formulation::least_violation) {
+    // Phase one: the sum of the squared scaled violations (the apogee's miss of its target
+    // counts, as the optimizer aims there). Squares rather than the plain sum: where two
+    // violations trade one for one (both edges of a band too narrow for the margin's spread)
+    // the plain sum has a whole segment of minimisers and solvers would disagree; the squares
+    // split them equally, at one point.
+    // A physical limit (the structure's mass) is no rule to trade: it enters as a penalty of
+    // weight 1e4, which keeps its violation below ~1e-4 of its scale (phase two then holds it
+    // exactly), so that phase one keeps bounds alone and every solver solves the same problem.
+    double v = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s = requirements_[i].sense == Sense::target ? b.rows[i]
+                                                               : std::max(b.rows[i], 0.0);
+      v += (requirements_[i].physical ? kPhysicalWeight : 1.0) * s * s;
+    }
+    return v;
+  }
+  std::size_t k = free_.size();
+  const double t = robust() ? z[k++] : 0.0;
+  const double r = options_.relax_requirement >= 0 ? z[k++] : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Requirement& q = requirements_[i];
+    const double row = b.rows[i];
+    if (robust() && in_robust_set(q.kind)) {
+      if (q.sense == Sense::target) {
+        c.push_back(t - (1.0 + row));  // margin to the band's lower edge, in tolerances
+        c.push_back(t - (1.0 - row));
+      } else {
+        c.push_back(t + (row - relaxation(i)));
+      }
+      continue;
+    }
+    const bool relaxed = static_cast<int>(i) == options_.relax_requirement;
+    const double by = relaxed ? r : relaxation(i);
+    if (q.sense == Sense::target && (relaxed || relaxation(i) > 0.0)) {
+      c.push_back(row - by);
+      c.push_back(-row - by);
+    } else if (q.sense == Sense::target) {
+      c.push_back(row);
+    } else {
+      c.push_back(row - by);
+    }
+  }
+  if (robust()) return -t;
+  if (options_.relax_requirement >= 0) return r;
+  if (options_.maximize_cg_travel_factor) {
+    return -point(z).cg_travel_factor;
+  }
+  return b.objective;
 }
 
 double DesignProblem::fitness(const std::vector<double>& z, std::vector<double>& c) const {
-  t_ = robust() ? z.back() : 0.0;
-  return value(evaluate(point(z)), c);
+  return assemble(z, base(z), c);
 }
 
 double DesignProblem::fitness_gradient(const std::vector<double>& z, std::vector<double>& c,
                                        std::vector<double>& grad, std::vector<double>& jac) const {
-  const double f = fitness(z, c);
+  const Base b0 = base(z);
+  const double f = assemble(z, b0, c);
   const std::size_t n = z.size(), m = c.size();
   grad.assign(n, 0.0);
   jac.assign(m * n, 0.0);
   constexpr double h = 1e-6;
-  std::vector<double> zp = z, zm = z, cp, cm;
-  for (std::size_t k = 0; k < free_.size(); ++k) {
+  std::vector<double> zp, zm, cp, cm;
+  for (std::size_t k = 0; k < n; ++k) {
     zp = z;
     zm = z;
-    zp[k] += h;
-    zm[k] -= h;
-    const double fp = fitness(zp, cp), fm = fitness(zm, cm);
-    grad[k] = (fp - fm) / (2 * h);
-    for (std::size_t i = 0; i < m; ++i) jac[i * n + k] = (cp[i] - cm[i]) / (2 * h);
+    double step = h;
+    double fp, fm;
+    if (k < free_.size()) {
+      // Within the bounds (a flight beyond them may not exist: fins past the aft end): at a
+      // bound the difference is taken one step inside, centred h from it.
+      const double centre = std::clamp(z[k], h, 1.0 - h);
+      zp[k] = centre + h;
+      zm[k] = centre - h;
+      fp = assemble(zp, base(zp), cp);
+      fm = assemble(zm, base(zm), cm);
+    } else {
+      // Extra variables do not change the flight and enter linearly: exact differences.
+      step = 1.0;
+      zp[k] += step;
+      zm[k] -= step;
+      fp = assemble(zp, b0, cp);
+      fm = assemble(zm, b0, cm);
+    }
+    grad[k] = (fp - fm) / (2 * step);
+    for (std::size_t i = 0; i < m; ++i) jac[i * n + k] = (cp[i] - cm[i]) / (2 * step);
   }
-  if (robust()) {  // analytic in t: f = -t, margin constraints t - m_i
-    grad[n - 1] = -1.0;
-    for (std::size_t i = 0; i < 4; ++i) jac[i * n + n - 1] = 1.0;
-  }
-  t_ = robust() ? z.back() : 0.0;
   return f;
 }
 

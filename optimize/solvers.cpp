@@ -4,6 +4,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -121,6 +122,11 @@ SolverResult run_nlopt(const DesignProblem& p, nlopt_algorithm algorithm,
   for (std::size_t i = 0; i < p.constraints().size(); ++i) {
     (p.constraints()[i].equality ? ctx.eq : ctx.ineq).push_back(static_cast<int>(i));
   }
+  // A problem with bounds alone (phase one) goes to BOBYQA when a derivative-free method is
+  // asked for: COBYLA's linear models creep on a smooth objective (Powell, "The BOBYQA
+  // algorithm for bound constrained optimization without derivatives", 2009: quadratic
+  // models), and stop short of the minimum within thousands of evaluations.
+  if (algorithm == NLOPT_LN_COBYLA && p.constraints().empty()) algorithm = NLOPT_LN_BOBYQA;
   ctx.opt = nlopt_create(algorithm, n);
   const std::vector<double> lo = p.lower(), hi = p.upper();
   nlopt_set_lower_bounds(ctx.opt, lo.data());
@@ -131,12 +137,15 @@ SolverResult run_nlopt(const DesignProblem& p, nlopt_algorithm algorithm,
     nlopt_add_equality_mconstraint(ctx.opt, static_cast<unsigned>(ctx.eq.size()),
                                    nlopt_constraints<true>, &ctx, eq_tol.data());
   }
-  nlopt_add_inequality_mconstraint(ctx.opt, static_cast<unsigned>(ctx.ineq.size()),
-                                   nlopt_constraints<false>, &ctx, ineq_tol.data());
+  if (!ctx.ineq.empty()) {
+    nlopt_add_inequality_mconstraint(ctx.opt, static_cast<unsigned>(ctx.ineq.size()),
+                                     nlopt_constraints<false>, &ctx, ineq_tol.data());
+  }
   nlopt_set_xtol_rel(ctx.opt, 1e-9);
   nlopt_set_ftol_rel(ctx.opt, 1e-12);
-  nlopt_set_maxeval(ctx.opt, algorithm == NLOPT_LN_COBYLA ? 3000 : 300);
-  if (algorithm == NLOPT_LN_COBYLA) {
+  const bool derivative_free = algorithm == NLOPT_LN_COBYLA || algorithm == NLOPT_LN_BOBYQA;
+  nlopt_set_maxeval(ctx.opt, derivative_free ? 3000 : 300);
+  if (derivative_free) {
     std::vector<double> step(n, 0.05);
     nlopt_set_initial_step(ctx.opt, step.data());
   }
@@ -147,7 +156,8 @@ SolverResult run_nlopt(const DesignProblem& p, nlopt_algorithm algorithm,
   if (ctx.error) std::rethrow_exception(ctx.error);
   SolverResult out;
   out.z = x;
-  out.status = nlopt_status(r);
+  out.status = (algorithm == NLOPT_LN_BOBYQA ? "BOBYQA on the bounds-only problem: " : "") +
+               nlopt_status(r);
   out.solver_converged = r > 0;
   out.iterations = ctx.cache.calls;
   return out;
@@ -286,6 +296,11 @@ SolverResult run_ipopt(const DesignProblem& p, const std::vector<double>& start)
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetNumericValue("tol", 1e-9);
+  // Finite-difference gradients carry noise of ~1e-10: the strict test may never pass where
+  // the iterates have stopped moving; then the acceptable level (1e-7) for 3 iterations ends
+  // the solve instead of the iteration limit.
+  app->Options()->SetNumericValue("acceptable_tol", 1e-7);
+  app->Options()->SetIntegerValue("acceptable_iter", 3);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-8);
   app->Options()->SetIntegerValue("max_iter", 200);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
@@ -379,6 +394,74 @@ SolverResult solve_design(const DesignProblem& p, SolverKind solver) {
   out.point = p.point(out.z);
   out.objective = p.fitness(out.z, out.constraints);
   out.evaluations = p.evaluations() - evals0;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+double worst_violation(const DesignProblem& p, const std::vector<double>& c) {
+  double v = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    v = std::max(v, p.constraints()[i].equality ? std::abs(c[i]) : c[i]);
+  }
+  return v;
+}
+
+DesignSolution solve_requirements(const Config& config, SolverKind solver,
+                                  const ProblemOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DesignSolution out;
+  long flights = 0;
+  const DesignProblem first(config, options);
+  out.result = solve_design(first, solver);
+  flights += out.result.evaluations;
+  // A solver that cannot meet the constraints returns an arbitrary point; the optimum is
+  // taken only where every constraint holds to 1e-5 of its scale (1 mm of apogee).
+  if (worst_violation(first, out.result.constraints) > 1e-5) {
+    // Phase one: the least violation over the bounds alone.
+    ProblemOptions one = options;
+    one.formulation = Formulation::least_violation;
+    const DesignProblem p1(config, one);
+    SolverResult r1 = solve_design(p1, solver);
+    flights += r1.evaluations;
+    const DesignEvaluation e1 = p1.evaluate(r1.point);
+    const std::vector<double> rows = p1.rows(e1);
+    out.violations.assign(rows.size(), 0.0);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const bool target = p1.requirements()[i].sense == Requirement::Sense::target;
+      out.violations[i] = target ? std::abs(rows[i]) : std::max(rows[i], 0.0);
+    }
+    out.violation = r1.objective;
+    out.phase_one = r1;
+    // Phase two: the objective among the minimisers, i.e. with each requirement relaxed by
+    // its phase-one violation (plus 1e-5 of its scale, so that the feasible set has an
+    // interior the solvers can work in); where phase one found no violation, the problem was
+    // feasible and this is the plain optimum from a better start.
+    ProblemOptions two = options;
+    two.start = r1.point;
+    if (r1.objective > 1e-10) {
+      two.relaxation.assign(rows.size(), 0.0);
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (!p1.requirements()[i].physical && out.violations[i] > 1e-6) {
+          two.relaxation[i] = out.violations[i] + 1e-5;
+        }
+      }
+    }
+    const DesignProblem p2(config, two);
+    SolverResult r2 = solve_design(p2, solver);
+    flights += r2.evaluations;
+    // A phase two that cannot hold even the relaxed limits keeps phase one's design.
+    if (worst_violation(p2, r2.constraints) > 1e-4 && !two.relaxation.empty()) {
+      r2.point = r1.point;
+      r2.status = "phase two did not converge (" + r2.status + "); phase one's design kept";
+    }
+    out.result = r2;
+    out.least_violation = r1.objective > 1e-10;
+  }
+  const DesignEvaluation e = first.evaluate(out.result.point);
+  out.feasible = true;
+  const std::vector<Requirement>& req = first.requirements();
+  for (const Requirement& q : req) out.feasible &= q.met(q.value(e));
+  out.evaluations = flights + 1;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

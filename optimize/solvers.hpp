@@ -2,6 +2,7 @@
 // Thin adapters from the design problem to NLopt (SLSQP, COBYLA, multi-start SLSQP) and Ipopt
 // (TNLP, limited-memory Hessian): variables already scaled to O(1) by the problem, evaluation
 // counts, the solver's status in words, and exceptions carried out of the C callbacks.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,29 @@ SolverResult solve_design(const DesignProblem& problem, SolverKind solver);
 
 /// "NLopt SLSQP", "Ipopt (limited-memory BFGS)" ...
 std::string solver_name(SolverKind solver);
+
+/// The largest violation among a problem's constraints at their values c (|h| for equalities).
+double worst_violation(const DesignProblem& problem, const std::vector<double>& c);
+
+/// The design the requirements lead to.
+struct DesignSolution {
+  SolverResult result;    ///< the optimum, or the least-violation design (phase two)
+  bool feasible = false;  ///< every requirement met by result.point (the apogee in its band)
+  bool least_violation = false;  ///< no design met them: phases one and two were solved
+  /// Phase one's scaled violation of each requirement (design_requirements order; 0 = met;
+  /// the apogee's miss of its target) and their sum of squares.
+  std::vector<double> violations;
+  double violation = 0.0;
+  std::optional<SolverResult> phase_one;  ///< when it was solved
+  long evaluations = 0;                   ///< 2DOF flights of every phase
+  double seconds = 0.0;
+};
+
+/// Optimizes; when the solver ends without meeting every requirement, solves the
+/// least-violation problem: phase one minimises the sum of the squared scaled violations over
+/// the bounds, phase two the objective among its minimisers (each requirement relaxed by its
+/// phase-one violation). The same design comes out of every solver that converges.
+DesignSolution solve_requirements(const Config& config, SolverKind solver,
+                                  const ProblemOptions& options = {});
 
 }  // namespace caliber

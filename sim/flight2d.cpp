@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
@@ -111,27 +110,43 @@ class PointMass2D {
   mutable int evaluations_ = 0;
 };
 
+// The flight's summary, and the margin bookkeeping of sim/ascent_margin.hpp: the linear margin
+// at every accepted step and event from rail exit to apogee, its extremes taken over those
+// samples. The samples lie on the fixed grid t = n h or on events located on the dense output,
+// so each extreme is a continuous function of the design (a sample only enters or leaves the
+// set at rail exit or apogee, where it coincides with the event's own).
 class Recorder2D {
  public:
   Recorder2D(const PointMass2D& sys, const PointMassVehicle& v, bool record,
              std::vector<TrajectorySample>& out)
       : sys_(sys),
-        stability_(v.stability),
-        crosswind_(v.crosswind),
+        v_(v),
         record_(record),
         out_(out),
-        burned_([&v](double t) { return v.motor.burned_fraction(t); }) {}
+        cg_empty_(v.margins.empty() ? 0.0 : v.mass.empty().cg) {}
+
+  MarginSample margin(double t, double mach) const {
+    MarginSample m;
+    m.time = t;
+    m.mach = mach;
+    const double cg = v_.mass.at(v_.motor.burned_fraction(t)).cg;
+    m.x_cg = cg_empty_ + v_.margins.cg_travel_factor * (cg - cg_empty_);
+    m.x_cp = v_.margins.linear_cp.x_cp(mach);
+    m.margin = (m.x_cp - m.x_cg) / v_.margins.diameter;
+    return m;
+  }
+
+  void track(const MarginSample& m) {
+    if (!(m.margin >= margins.min.margin)) margins.min = m;
+    if (!(m.margin <= margins.max.margin)) margins.max = m;
+  }
 
   void step(double t, const State2& y, const State2& dy, const Phase& phase) {
     const double accel = std::hypot(dy[2], dy[3]);
     r.max_acceleration = std::max(r.max_acceleration, accel);
     const PointMass2D::Forces f = sys_.forces(t, y, phase);
     r.max_mach = std::max(r.max_mach, f.mach);
-    if (!phase.on_rail && !stability_.empty()) {
-      const double sm = stability_.at(0.0, f.mach, burned_(t));
-      r.static_margin_min = std::min(r.static_margin_min, sm);
-      r.static_margin_max = std::max(r.static_margin_max, sm);
-    }
+    if (!phase.on_rail && !v_.margins.empty()) track(margin(t, f.mach));
     if (f.speed > r.max_speed) {
       r.max_speed = f.speed;
       r.max_speed_time = t;
@@ -144,20 +159,24 @@ class Recorder2D {
       case FlightEvent::rail_exit:
         r.rail_exit_time = t;
         r.rail_exit_speed = speed;
-        if (!stability_.empty()) {
+        if (!v_.margins.empty()) {
+          margins.rail_exit = margin(t, sys_.forces(t, y, phase).mach);
+          margins.min = margins.max = margins.rail_exit;
+        }
+        if (!v_.stability.empty()) {
+          // The wind case (docs/models.md): the loaded rocket at the cross wind's angle of
+          // attack, alpha = atan(V_wind / V_rail exit).
           const double mach = sys_.forces(t, y, phase).mach;
-          r.rail_exit_alpha = std::atan2(crosswind_, speed);
-          r.static_margin_rail_exit = stability_.at(r.rail_exit_alpha, mach, burned_(t));
-          r.static_margin_min = r.static_margin_max = r.static_margin_rail_exit;
+          r.rail_exit_alpha = std::atan2(v_.crosswind, speed);
+          r.static_margin_rail_exit =
+              v_.stability.at(r.rail_exit_alpha, mach, v_.motor.burned_fraction(t));
         }
         break;
       case FlightEvent::burnout:
         r.burnout_time = t;
         r.burnout_altitude = y[1];
         r.burnout_speed = speed;
-        if (!stability_.empty()) {
-          r.static_margin_burnout = stability_.at(0.0, sys_.forces(t, y, phase).mach, 1.0);
-        }
+        if (!v_.margins.empty()) margins.burnout = margin(t, sys_.forces(t, y, phase).mach);
         break;
       case FlightEvent::max_speed:
         step(t, y, dy, phase);
@@ -180,14 +199,14 @@ class Recorder2D {
   }
 
   FlightResult r;
+  AscentMargins margins;
 
  private:
   const PointMass2D& sys_;
-  const StaticMarginModel& stability_;
-  double crosswind_;
+  const PointMassVehicle& v_;
   bool record_;
   std::vector<TrajectorySample>& out_;
-  std::function<double(double)> burned_;
+  double cg_empty_;  // [m] the fixed point of the CG-travel factor
 };
 
 }  // namespace
@@ -197,13 +216,21 @@ PointMassVehicle PointMassVehicle::from_config(const Config& c) {
 }
 
 PointMassVehicle PointMassVehicle::from_config(const Config& c, const SemiEmpiricalAero& aero,
-                                               bool with_stability) {
+                                               bool with_stability, double margin_max_mach) {
+  return from_config(c, aero, c.mass_model(), with_stability, margin_max_mach);
+}
+
+PointMassVehicle PointMassVehicle::from_config(const Config& c, const SemiEmpiricalAero& aero,
+                                               const MassModel& mass, bool with_stability,
+                                               double margin_max_mach) {
   PointMassVehicle v;
   v.motor = c.motor;
-  v.mass = c.mass_model();
+  v.mass = mass;
   v.reference_area = c.rocket.reference_area();
   v.drag = c.aero.drag_source == DragSource::build_up ? aero.drag_curve() : c.aero.drag;
   if (with_stability) v.stability = StaticMarginModel(aero, v.mass);
+  v.margins.linear_cp = LinearCpCurve(aero, margin_max_mach);
+  v.margins.diameter = aero.diameter();
   v.crosswind = std::abs(c.wind.speed * std::sin(c.wind.heading));
   v.launch = LaunchConditions::from_config(c);
   return v;
@@ -231,6 +258,12 @@ Flight2DOutput fly_2dof(const PointMassVehicle& vehicle, const Flight2DOptions& 
   IntegrationStats stats;
   integrate_flight(system, State2::Zero(), settings, recorder, &stats);
   out.result = recorder.r;
+  out.margins = recorder.margins;
+  if (out.margins.valid()) {
+    out.result.static_margin_min = out.margins.min.margin;
+    out.result.static_margin_max = out.margins.max.margin;
+    out.result.static_margin_burnout = out.margins.burnout.margin;
+  }
   out.result.liftoff_mass = liftoff;
   out.result.steps = stats.steps;
   out.result.evaluations = system.evaluations();

@@ -9,6 +9,7 @@
 #include "lib/io/config.hpp"
 #include "lib/mass/mass_properties.hpp"
 #include "lib/propulsion/motor.hpp"
+#include "sim/ascent_margin.hpp"
 #include "sim/flight_driver.hpp"
 #include "sim/flight_result.hpp"
 #include "sim/launch.hpp"
@@ -26,14 +27,25 @@ struct PointMassVehicle {
   double reference_area = 0.0;  ///< [m^2]
   DragCurve drag = DragCurve::constant(0.0);
   LaunchConditions launch;      ///< air, gravity, rail
-  StaticMarginModel stability;  ///< empty: no static-margin outputs
-  double crosswind = 0.0;       ///< [m/s] wind across the rail, for the rail-exit angle of attack
+  /// Centre of pressure over alpha and Mach for the margin at rail exit at the cross wind's
+  /// angle of attack (the wind case); empty: no such output.
+  StaticMarginModel stability;
+  double crosswind = 0.0;  ///< [m/s] wind across the rail, for the rail-exit angle of attack
+  /// The linear margin over the ascent (sim/ascent_margin.hpp); empty: no margin outputs.
+  MarginModel margins;
 
   static PointMassVehicle from_config(const Config& config);
-  /// The same with an aerodynamic model already built; without stability, no static-margin
-  /// outputs (the optimizer computes the margins it needs itself).
+  /// The same with an aerodynamic model already built. The margin over the ascent is always
+  /// kept, its centre of pressure tabulated to `margin_max_mach` (beyond: the end slope);
+  /// without stability there is no wind-case margin at rail exit (the optimizer computes it
+  /// once per design from the model itself).
   static PointMassVehicle from_config(const Config& config, const SemiEmpiricalAero& aero,
-                                      bool with_stability);
+                                      bool with_stability,
+                                      double margin_max_mach = SemiEmpiricalAero::kMaxMach);
+  /// The same with the mass model already built (the optimizer's, from its own parameters).
+  static PointMassVehicle from_config(const Config& config, const SemiEmpiricalAero& aero,
+                                      const MassModel& mass, bool with_stability,
+                                      double margin_max_mach);
 };
 
 /// Options of one 2DOF flight.
@@ -48,6 +60,9 @@ struct Flight2DOptions {
 struct Flight2DOutput {
   FlightResult result;
   std::vector<TrajectorySample> trajectory;  ///< empty unless requested
+  /// The linear margin over the ascent with where its extremes are (also in
+  /// result.static_margin_min/_max/_burnout); invalid without a margin model.
+  AscentMargins margins;
 };
 
 /// Flies the point mass from lift-off to apogee. Throws SimulationError (in words) when the

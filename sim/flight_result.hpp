@@ -20,8 +20,10 @@ struct FlightResult {
   double burnout_speed = 0.0;     ///< [m/s]
   double liftoff_mass = 0.0;      ///< [kg]
   /// Static margin [calibers] at rail exit (loaded CG, the angle of attack the configured
-  /// cross wind gives at the rail-exit speed), at burnout (empty CG, alpha 0), and its extremes
-  /// over the ascent from rail exit to apogee (alpha 0 after rail exit).
+  /// cross wind gives at the rail-exit speed: the wind case), at burnout, and its extremes over
+  /// the ascent from rail exit to apogee. The 2DOF gives the band's margin there, linear
+  /// (alpha -> 0) centre of pressure at the Mach flown (sim/ascent_margin.hpp); the 6DOF the
+  /// margin at the angle of attack it flies.
   double static_margin_rail_exit = 0.0;
   double static_margin_burnout = 0.0;
   double static_margin_min = 0.0;

@@ -202,7 +202,7 @@ FinSizingResult run_fin_sizing(const ConfigSource& source, const std::vector<Ove
   const Config c = source.load(overrides);
   const SemiEmpiricalAero aero = aero_model(c);
   const double d = c.rocket.diameter, lower = c.requirements.static_margin_min,
-               upper = c.requirements.static_margin_max;
+               upper = c.requirements.static_margin_max.value_or(INFINITY);
   FinSizingResult result;
   std::ostringstream out;
   // 1. Static margin over alpha x Mach, loaded and empty CG.

@@ -301,17 +301,37 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const MonteCarloConfig study = default_robustness_study(design);
   McRunSettings settings;
   settings.threads = threads;
+  McRequirementCounts counts;
   const std::string mc = timed("Monte Carlo robustness check", [&] {
-    return run_monte_carlo(design, study, settings, dir / "mc");
+    return run_monte_carlo(design, study, settings, dir / "mc", {}, &counts);
   });
 
+  // The verdict: the 2DOF optimum, the 6DOF check of the same design and the Monte Carlo.
+  const Probability p_all = wilson_interval(counts.all, counts.samples);
+  const Verdict final_verdict =
+      make_verdict(DesignProblem(c), optimized.two, optimized.six,
+                   MonteCarloOutcome{counts.samples, counts.all, p_all.low, p_all.high});
+  std::string verdict = final_verdict.summary;
+  if (!optimized.feasible) {
+    verdict += " No design within the bounds meets every requirement: the report shows the "
+               "design that violates them least, and what would make one feasible.";
+  }
   Report report(dir);
-  const std::string verdict =
-      optimized.feasible
-          ? "The design meets every requirement in the nominal 2DOF and 6DOF checks."
-          : "No design within the bounds meets every requirement: the report shows the design "
-            "that violates them least, and by how much.";
   report.paragraph(verdict);
+  {
+    std::ostringstream checks;
+    checks << "stage          check                                              value     "
+              "  limit  result  where\n";
+    for (const VerdictCheck& k : final_verdict.checks) {
+      std::string stage = k.stage, name = k.requirement;
+      stage.resize(std::max<std::size_t>(stage.size(), 14), ' ');
+      name.resize(std::max<std::size_t>(name.size(), 50), ' ');
+      checks << stage << " " << name << fixed("%10.3f", k.value) << fixed("%10.3f", k.limit)
+             << "  " << (k.pass ? "pass  " : "FAIL  ") << (k.counted ? "" : "(info) ") << k.where
+             << "\n";
+    }
+    report.preformatted(checks.str());
+  }
   report.heading("Design");
   report.svg(rocket_profile_svg(design), "profile.svg",
              "side view with the CG (loaded, empty) and the CP at Mach 0.3");
@@ -385,10 +405,12 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   report.preformatted(timing.str());
   report.write("caliber design report: " + c.name);
   DesignJobResult result;
-  result.meets_requirements = optimized.feasible;
+  result.meets_requirements = final_verdict.meets_every_requirement;
   std::ostringstream out;
   out << "caliber design: " << c.name << "\n"
-      << verdict << "\n\n"
+      << verdict << "\n";
+  for (const std::string& line : final_verdict.failures()) out << "  FAIL " << line << "\n";
+  out << "\n"
       << optimized.text << "\n"
       << timing.str() << "wrote " << (dir / "report.html").string() << " and "
       << (dir / "report.md").string() << "\n";

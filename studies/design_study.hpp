@@ -4,13 +4,23 @@
 #include <string>
 
 #include "lib/io/config.hpp"
+#include "optimize/derive.hpp"
+#include "optimize/diagnosis.hpp"
+#include "optimize/solvers.hpp"
+#include "optimize/verdict.hpp"
 
 namespace caliber {
 
-/// Result of `caliber optimize` for the caller's exit code.
+/// Result of `caliber optimize`: the exit code's feasibility, the printed text, and what the
+/// design job's verdict needs (the design's 2DOF evaluation and its 6DOF check).
 struct OptimizeOutcome {
   bool feasible = false;
   std::string text;
+  DesignSolution solution;
+  Diagnosis diagnosis;
+  DesignEvaluation two;            ///< the design against the requirements as configured
+  std::optional<SixDofCheck> six;  ///< with verification
+  std::optional<Verdict> verdict;  ///< with verification (no Monte Carlo)
 };
 
 /// The requirement map over impulse x empty mass and the empty-mass interval per impulse.

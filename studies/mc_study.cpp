@@ -219,7 +219,8 @@ std::string run_monte_carlo_study(
 std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,
-    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather,
+    McRequirementCounts* counts) {
   const MonteCarloRunner runner(design, study);
   const bool writer = settings.rank == 0;
   if (writer) make_output_dir(dir);
@@ -311,15 +312,15 @@ std::string run_monte_carlo(
     for (std::size_t j = 0; j < s.inputs.size(); ++j) in_values[j].push_back(s.inputs[j]);
     const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
     const bool m = s.outputs[kMarginMin] >= req.static_margin_min &&
-                   s.outputs[kMarginMax] <= req.static_margin_max;
-    const bool r = !design.optimization.min_rail_exit_speed ||
-                   s.outputs[kRailExitSpeed] >= *design.optimization.min_rail_exit_speed;
+                   s.outputs[kMarginMax] <= req.static_margin_max.value_or(INFINITY);
+    const bool r = !req.min_rail_exit_speed || s.outputs[kRailExitSpeed] >= *req.min_rail_exit_speed;
     apogee_ok += a;
     margin_ok += m;
     rail_ok += r;
     all_ok += a && m && r;
   }
   const long n = static_cast<long>(all.size());
+  if (counts) *counts = {n, apogee_ok, margin_ok, rail_ok, all_ok};
   std::ostringstream out, summary_csv, json;
   out << "caliber mc: " << design.name << ", study " << study.name << ", " << n << " samples ("
       << (study.model == FlightModel::rigid_body_6dof ? "6DOF" : "2DOF") << "), seed " << study.seed
@@ -385,11 +386,11 @@ std::string run_monte_carlo(
                {"rail-exit speed above the minimum", rail_ok},
                {"all requirements together", all_ok}};
   int pi = 0;
-  const bool has_rail_minimum = design.optimization.min_rail_exit_speed.has_value();
+  const bool has_rail_minimum = req.min_rail_exit_speed.has_value();
   for (const auto& p : probs) {
     if (!has_rail_minimum && std::string(p.name).rfind("rail-exit", 0) == 0) {
       ++pi;
-      continue;  // no minimum rail-exit speed configured (optimization.min_rail_exit_speed)
+      continue;  // no minimum rail-exit speed configured (requirements.min_rail_exit_speed)
     }
     const Probability w = wilson_interval(p.k, n);
     std::string name = p.name;

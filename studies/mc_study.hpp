@@ -47,11 +47,19 @@ std::string run_monte_carlo_study(
     const std::filesystem::path& dir,
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
 
-/// The same for a design and study already loaded (the study's nominal changes applied).
+/// How many samples met each requirement (failed samples count as not met).
+struct McRequirementCounts {
+  long samples = 0, apogee = 0, margin = 0, rail_exit = 0, all = 0;
+};
+
+/// The same for a design and study already loaded (the study's nominal changes applied);
+/// `counts`, when given, receives the samples that met the requirements (the design job's
+/// verdict).
 std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,
-    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {},
+    McRequirementCounts* counts = nullptr);
 
 /// Reruns sample `index` alone and returns its inputs and full flight; writes its trajectory.
 std::string replay_monte_carlo_sample(const ConfigSource& source,

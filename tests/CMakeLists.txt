@@ -5,6 +5,7 @@ add_executable(caliber_tests
   test_aero.cpp
   test_aero_tables_file.cpp
   test_aero_envelope.cpp
+  test_ascent_margin.cpp
   test_atmosphere.cpp
   test_catalog.cpp
   test_config.cpp
@@ -25,6 +26,7 @@ add_executable(caliber_tests
   test_optimize.cpp
   test_ork.cpp
   test_report.cpp
+  test_requirements.cpp
   test_schema.cpp
   test_turbulence.cpp
   test_units.cpp)

@@ -82,7 +82,11 @@ if(NOT EXISTS "${WORK_DIR}/resp/response_summary.csv")
   message(FATAL_ERROR "caliber response did not write its summary")
 endif()
 
-expect_run(1 "INFEASIBLE" optimize --no-verify --out opt1)
+# The example's 2DOF optimum is in the framework's 1-2 cal band; a 1-1.2 cal band is not, and
+# the tool says what would make it feasible.
+expect_run(0 "FEASIBLE design" optimize --no-verify --out opt0)
+expect_run(1 "upper static-margin limit would have to be" optimize --no-verify
+           --set requirements.static_margin_max=1.2 --out opt1)
 expect_run(0 "FEASIBLE design" optimize --set aerodynamics.cd=build-up --set requirements.static_margin_max=3.5
            --solver ipopt --stats --out opt2)
 expect_run(0 "apogee above the site" sim opt2/design.yaml)

@@ -234,7 +234,7 @@ TEST_CASE("Tables: pitch and yaw are the same physics, and the grid is interpola
   const AeroTables t = aero.tables(grid, c.aero.moment_reference);
   REQUIRE(t.alpha().size() == 20);
   REQUIRE(t.beta().size() == 30);
-  REQUIRE(t.mach() == default_mach_axis(1.2 * c.optimization.max_mach));
+  REQUIRE(t.mach() == default_mach_axis(1.2 * c.requirements.max_mach));
   REQUIRE(t.mach().size() == 22);  // 0.05 to Mach 2, dense through the transonic range
   // An alpha disturbance and the same beta disturbance: CN(a, 0) = -CY(0, a),
   // CLM(a, 0) = CLN(0, a) * (-1)^... with DATCOM signs CLM = -CLN for mirror planes.
@@ -330,7 +330,9 @@ TEST_CASE("The 2DOF reports the static margin along the ascent", "[aero][flight2
   CHECK(r.rail_exit_alpha == Approx(std::atan2(5.0, r.rail_exit_speed)).epsilon(1e-12));
   CHECK(r.static_margin_burnout ==
         Approx(aero.static_margin(0.0, r.max_mach, c.mass_model().empty().cg)).epsilon(2e-3));
-  CHECK(r.static_margin_min <= r.static_margin_rail_exit);
+  // The band's margin over the ascent is the linear one (sim/ascent_margin.hpp); the wind case
+  // at rail exit is separate and, at 12 deg, lower than any of it.
+  CHECK(r.static_margin_rail_exit < r.static_margin_min);
   CHECK(r.static_margin_max >= r.static_margin_burnout);
   CHECK(r.static_margin_min < r.static_margin_max);
 }

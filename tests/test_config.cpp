@@ -7,6 +7,7 @@
 #include "lib/core/units.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/example_config.hpp"
+#include "lib/mass/component.hpp"
 
 using namespace caliber;
 
@@ -47,10 +48,19 @@ TEST_CASE("The built-in example is the framework's full-flight rocket", "[config
   CHECK(c.wind.heading == Approx(deg_to_rad(90.0)));
   CHECK(c.rocket.diameter == Approx(0.127));
   CHECK(c.rocket.length == Approx(2.38));
-  CHECK(c.mass_model().loaded().cg == Approx(1.61));
-  CHECK(c.mass_model().empty().cg == Approx(1.50));
-  CHECK(c.mass_model().loaded().inertia.y() == Approx(10.743));
-  CHECK(c.mass_model().empty().inertia.x() == Approx(0.066));
+  // The mass model is the component breakdown of tests/test_mass.cpp ("A component breakdown
+  // reproduces the framework's mass properties"), checked here to half a unit of the
+  // framework's last published digit; its loaded pitch moment 10.743 is about its empty CG,
+  // 1.50 m (tests/test_mass.cpp explains why), and is held to 0.005 kg m^2, the precision of
+  // the empty pitch moment 8.93 it is built on: the example scales its structure to exactly
+  // 21.9 kg, which moves the pitch moment by 0.002 from test_mass's unscaled breakdown.
+  const MassModel m = c.mass_model();
+  CHECK(m.loaded().cg == Approx(1.61).margin(0.005));
+  CHECK(m.empty().cg == Approx(1.50).margin(0.005));
+  CHECK(transverse_inertia_about(m.loaded(), m.loaded().inertia.y(), 1.50) ==
+        Approx(10.743).margin(0.005));
+  CHECK(m.empty().inertia.x() == Approx(0.066).margin(0.0005));
+  CHECK(m.empty().mass == Approx(21.9).epsilon(1e-12));
   CHECK(c.motor.total_impulse() == Approx(1706.0 * 4.6));
   CHECK(c.motor.burn_time() == Approx(4.6));
   // m_p = I / (Isp g0) with Isp 112 s: 7.145 kg, so 29.0 kg at lift-off as in models.md.
@@ -110,7 +120,8 @@ TEST_CASE("Physically impossible designs are reported in words", "[config]") {
   const std::string thrust = error_of(example_with("thrust: 1706 N", "thrust: 200 N"));
   CHECK_THAT(thrust, Catch::Contains("does not exceed the rocket's weight") &&
                          Catch::Contains("cannot leave the rail"));
-  const std::string cg = error_of(example_with("loaded: 1.61 m", "loaded: 3.0 m"));
+  const std::string cg =
+      error_of(example_with("# cg: {loaded: 1.61 m, empty: 1.50 m}", "cg: {loaded: 3.0 m}"));
   CHECK_THAT(cg,
              Catch::Contains("rocket.mass.cg.loaded") && Catch::Contains("must lie on the rocket"));
   const std::string nose = error_of(example_with("length: 0.254 m", "length: 3 m"));

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -195,10 +196,12 @@ class Resolver {
     resolve_geometry();
     resolve_motor();
     resolve_aero();
+    check_shape();
     if (!reader_.errors().empty()) return;
     resolve_mass();
     if (!reader_.errors().empty()) return;
     resolve_optimization();
+    resolve_requirements();
     check_physics();
   }
 
@@ -320,9 +323,9 @@ class Resolver {
         break;  // computed by the aerodynamic model where it is needed
     }
     // Default Mach axis of the tables: the envelope the design can fly, 1.2 times the
-    // optimizer's Mach bound and at least Mach 2 (lib/aero/aero_tables.hpp).
+    // requirement's Mach bound and at least Mach 2 (lib/aero/aero_tables.hpp).
     if (a.grid_spec.mach.empty()) {
-      a.grid_spec.mach = default_mach_axis(1.2 * c_.optimization.max_mach);
+      a.grid_spec.mach = default_mach_axis(1.2 * c_.requirements.max_mach);
     }
     a.grid = a.grid_spec.grid();
   }
@@ -373,14 +376,62 @@ class Resolver {
     if (std::isnan(o.design_wind)) o.design_wind = c_.wind.speed;
   }
 
-  void check_physics() {
-    RocketConfig& r = c_.rocket;
-    FinConfig& f = r.fins;
+  // The rule preset's values where the file gives none (requirements.preset).
+  void resolve_requirements() {
+    RequirementsConfig& r = c_.requirements;
+    const bool min_given = !std::isnan(r.static_margin_min);
+    switch (r.preset) {
+      case RulePreset::framework:
+        // docs/models.md: 1 <= static margin <= 2 calibers during the whole ascent.
+        if (!min_given) r.static_margin_min = 1.0;
+        if (!r.static_margin_max) r.static_margin_max = 2.0;
+        break;
+      case RulePreset::spaceport_america_cup:
+        // Design, Test & Evaluation Guide: at least 1.5 calibers at launch-rail departure
+        // (here with the launch wind's angle of attack), designed to 2 nominally; a rail
+        // departure speed of at least 100 ft/s; thrust-to-weight at least 5:1.
+        if (!min_given) r.static_margin_min = 2.0;
+        if (std::isnan(r.launch_wind_margin)) r.launch_wind_margin = 1.5;
+        if (!r.min_rail_exit_speed) r.min_rail_exit_speed = 100.0 * 0.3048;
+        if (!r.min_thrust_to_weight) r.min_thrust_to_weight = 5.0;
+        break;
+      case RulePreset::launch_canada:
+        // At least 1.5 calibers or 10 % of the rocket's length, whichever is more; at most 6.
+        if (!min_given) {
+          r.static_margin_min = std::max(1.5, 0.1 * c_.rocket.length / c_.rocket.diameter);
+        }
+        if (!r.static_margin_max) r.static_margin_max = 6.0;
+        break;
+      case RulePreset::none:
+        if (!min_given) {
+          bad("requirements.static_margin_min",
+              "required with preset none (the smallest static margin over the ascent, in "
+              "calibers)");
+          return;
+        }
+        break;
+    }
+    if (std::isnan(r.launch_wind_margin)) r.launch_wind_margin = r.static_margin_min;
+    if (r.static_margin_max && !(*r.static_margin_max > r.static_margin_min)) {
+      bad("requirements.static_margin_max",
+          "must be greater than static_margin_min (" + format_number(r.static_margin_min) +
+              " cal)");
+    }
+  }
+
+  // What the mass model's shells need before they are built: a body aft of the nose.
+  void check_shape() {
+    const RocketConfig& r = c_.rocket;
     if (r.nose.length >= r.length) {
       bad("rocket.nose.length", "the nose (" + with_unit(r.nose.length, "m") +
                                     ") must be shorter than the rocket (" +
                                     with_unit(r.length, "m") + ")");
     }
+  }
+
+  void check_physics() {
+    RocketConfig& r = c_.rocket;
+    FinConfig& f = r.fins;
     if (r.nose.shape == NoseShape::secant_ogive) {
       const double min_ratio = 0.5 * r.diameter / std::hypot(r.nose.length, 0.5 * r.diameter);
       if (r.nose.parameter < min_ratio) {

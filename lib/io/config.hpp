@@ -185,12 +185,36 @@ struct AeroConfig {
   bool operator==(const AeroConfig&) const = default;
 };
 
+/// A competition's or the framework's rules for the static margin and the launch
+/// (requirements.preset); the keys given in the file override the preset's values.
+enum class RulePreset {
+  framework,              ///< the published framework: 1 to 2 cal over the ascent
+  spaceport_america_cup,  ///< >= 2 cal nominal, >= 1.5 cal from rail departure, 30.5 m/s, T/W 5
+  launch_canada,          ///< >= max(1.5 cal, 10 % of the length), <= 6 cal
+  none,                   ///< only what the file gives
+};
+
 struct RequirementsConfig {
+  RulePreset preset = RulePreset::framework;
   double apogee = 3000.0;           ///< [m] above the site
   double apogee_tolerance = 100.0;  ///< [m]
-  double static_margin_min = 1.0;   ///< [calibers]
-  double static_margin_max = 2.0;   ///< [calibers]
-  double payload_mass = 0.0;        ///< [kg]
+  /// [calibers] the linear (alpha -> 0) margin over the ascent, rail exit to apogee, stays
+  /// within [static_margin_min, static_margin_max] (no upper limit when absent).
+  double static_margin_min = 1.0;
+  std::optional<double> static_margin_max = 2.0;
+  /// [calibers] the margin at rail exit at the launch wind's angle of attack must stay above
+  /// this (the wind case; default: static_margin_min).
+  double launch_wind_margin = 1.0;
+  /// [m/s] the launch-wind limit (largest cross wind keeping the rail-exit margin above
+  /// launch_wind_margin) must reach this; absent: computed and reported, not required.
+  std::optional<double> min_launch_wind;
+  std::optional<double> min_rail_exit_speed;   ///< [m/s]
+  std::optional<double> min_thrust_to_weight;  ///< average thrust over the lift-off weight
+  double max_mach = 0.8;                       ///< at most 3 (the default tables reach 1.2x it)
+  std::optional<double> max_acceleration;      ///< [m/s^2]
+  /// Probability of meeting every requirement the Monte Carlo check must show.
+  double min_probability = 0.9;
+  double payload_mass = 0.0;  ///< [kg]
   bool operator==(const RequirementsConfig&) const = default;
 };
 
@@ -227,10 +251,9 @@ struct OptimizationConfig {
   VariableRange impulse;     ///< [N s]
   VariableRange empty_mass;  ///< [kg]
   VariableRange fin_size;    ///< [m] clipped-delta D (trapezoidal: the span, all dimensions scaled)
-  double design_wind = 0.0;  ///< [m/s] cross wind for the rail-exit angle of attack
-  std::optional<double> min_rail_exit_speed;  ///< [m/s]
-  double max_mach = 0.8;                      ///< at most 3 (the default tables reach 1.2x it)
-  std::optional<double> max_acceleration;     ///< [m/s^2]
+  /// [m/s] cross wind of the launch-wind check reported at the design (the framework's 5 m/s
+  /// case); the requirement itself is requirements.min_launch_wind.
+  double design_wind = 0.0;
   bool operator==(const OptimizationConfig&) const = default;
 };
 

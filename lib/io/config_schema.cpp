@@ -428,21 +428,62 @@ void describe_aero(ConfigVisitor& v, AeroConfig& a) {
                     describe_grid);
 }
 
+const EnumWords<RulePreset> kPresets{
+    {RulePreset::framework, {"framework", "the published framework: 1 to 2 cal over the ascent"}},
+    {RulePreset::spaceport_america_cup,
+     {"spaceport-america-cup",
+      "Spaceport America Cup: >= 2 cal nominal over the ascent, >= 1.5 cal at rail departure "
+      "in the launch wind, rail exit >= 30.5 m/s (100 ft/s), thrust-to-weight >= 5"}},
+    {RulePreset::launch_canada,
+     {"launch-canada", "Launch Canada: >= max(1.5 cal, 10 % of the length) and <= 6 cal"}},
+    {RulePreset::none, {"none", "no rules: static_margin_min is required"}},
+};
+
 void describe_requirements(ConfigVisitor& v, RequirementsConfig& r) {
+  choice(v, {"preset", "rules for the static margin and the launch; keys given override them"},
+         r.preset, kPresets, RulePreset::framework);
   v.quantity(
       {"apogee", "target apogee above the launch site", Quantity::length, "m", positive(1e5)},
       r.apogee, 3000.0);
   v.quantity(
       {"apogee_tolerance", "the band is apogee +- tolerance", Quantity::length, "m", positive(1e5)},
       r.apogee_tolerance, 100.0);
-  v.quantity({"static_margin_min", "smallest static margin over the ascent [calibers]",
-              Quantity::dimensionless, "", closed(0.0, 10.0)},
-             r.static_margin_min, 1.0);
-  v.quantity({"static_margin_max", "largest static margin over the ascent [calibers]",
-              Quantity::dimensionless, "", closed(0.0, 10.0)},
-             r.static_margin_max, 2.0);
-  v.require(!(r.static_margin_max <= r.static_margin_min), "static_margin_max",
-            "must be greater than static_margin_min");
+  v.computed_quantity({"static_margin_min",
+                       "smallest static margin over the ascent, rail exit to apogee, linear "
+                       "(alpha -> 0) centre of pressure at the Mach flown [calibers]",
+                       Quantity::dimensionless, "", closed(0.0, 20.0)},
+                      r.static_margin_min, "the preset's");
+  v.optional_quantity({"static_margin_max",
+                       "largest static margin over the ascent [calibers] (default: the "
+                       "preset's; none for spaceport-america-cup and none)",
+                       Quantity::dimensionless, "", closed(0.0, 20.0)},
+                      r.static_margin_max);
+  v.computed_quantity({"launch_wind_margin",
+                       "smallest margin at rail exit at the launch wind's angle of attack "
+                       "[calibers]: defines the launch-wind limit",
+                       Quantity::dimensionless, "", closed(0.0, 20.0)},
+                      r.launch_wind_margin, "1.5 for spaceport-america-cup, else static_margin_min");
+  v.optional_quantity({"min_launch_wind",
+                       "the launch-wind limit must reach this cross wind (absent: the limit is "
+                       "reported, not required)",
+                       Quantity::speed, "m/s", positive(50.0)},
+                      r.min_launch_wind);
+  v.optional_quantity({"min_rail_exit_speed", "smallest rail-exit speed (default: the preset's)",
+                       Quantity::speed, "m/s", positive(1000.0)},
+                      r.min_rail_exit_speed);
+  v.optional_quantity({"min_thrust_to_weight",
+                       "smallest average thrust over lift-off weight (default: the preset's)",
+                       Quantity::dimensionless, "", positive(1000.0)},
+                      r.min_thrust_to_weight);
+  v.quantity({"max_mach", "highest Mach of the ascent", Quantity::dimensionless, "", positive(3.0)},
+             r.max_mach, 0.8);
+  v.optional_quantity(
+      {"max_acceleration", "largest acceleration", Quantity::acceleration, "m/s^2", positive(1e4)},
+      r.max_acceleration);
+  v.quantity({"min_probability",
+              "probability of meeting every requirement the Monte Carlo check must show",
+              Quantity::dimensionless, "", {0.0, 1.0, true, false}},
+             r.min_probability, 0.9);
   v.quantity({"payload_mass", "carried payload (part of the empty mass)", Quantity::mass, "kg",
               non_negative(1e5)},
              r.payload_mass, 0.0);
@@ -475,17 +516,22 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o) {
                       describe_range(v, r, Quantity::length, "m", "half the design's",
                                      "twice the design's");
                     });
-  v.computed_quantity({"design_wind", "cross wind for the static margin at rail exit",
+  v.computed_quantity({"design_wind",
+                       "cross wind of the launch-wind check reported at the design (the "
+                       "requirement is requirements.min_launch_wind)",
                        Quantity::speed, "m/s", closed(0.0, 50.0)},
                       o.design_wind, "wind.speed");
-  v.optional_quantity(
-      {"min_rail_exit_speed", "smallest rail-exit speed", Quantity::speed, "m/s", positive(1000.0)},
-      o.min_rail_exit_speed);
-  v.quantity({"max_mach", "highest Mach of the ascent", Quantity::dimensionless, "", positive(0.9)},
-             o.max_mach, 0.8);
-  v.optional_quantity(
-      {"max_acceleration", "largest acceleration", Quantity::acceleration, "m/s^2", positive(1e4)},
-      o.max_acceleration);
+  if (v.reading()) {
+    // Limits that moved to the requirements: named where they now live, never ignored.
+    for (const auto& [key, quantity] : {std::pair{"min_rail_exit_speed", Quantity::speed},
+                                        std::pair{"max_mach", Quantity::dimensionless},
+                                        std::pair{"max_acceleration", Quantity::acceleration}}) {
+      std::optional<double> old;
+      v.optional_quantity({key, "", quantity, ""}, old);
+      v.require(!old, key,
+                std::string("moved: it is a requirement now; write it as requirements.") + key);
+    }
+  }
 }
 
 void describe_simulation(ConfigVisitor& v, SimulationConfig& s) {

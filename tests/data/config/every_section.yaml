@@ -48,10 +48,18 @@ aerodynamics:
   moment_reference: 1.4 m
   grid: {alpha_points: 9, alpha_max: 16 deg, beta_points: 5, beta_max: 12 deg, mach: [0.1, 0.4, 0.7]}
 requirements:
+  preset: launch-canada
   apogee: 10000 ft
   apogee_tolerance: 300 ft
   static_margin_min: 1.5
   static_margin_max: 3
+  launch_wind_margin: 1.2
+  min_launch_wind: 6 m/s
+  min_rail_exit_speed: 25 m/s
+  min_thrust_to_weight: 4.5
+  max_mach: 0.85
+  max_acceleration: 12 g
+  min_probability: 0.8
   payload_mass: 4 kg
 optimization:
   objective: robust
@@ -60,9 +68,6 @@ optimization:
   empty_mass: {min: 20 kg, max: 28 kg, frozen: true}
   fin_size: {min: 0.1 m, max: 0.2 m}
   design_wind: 4 m/s
-  min_rail_exit_speed: 25 m/s
-  max_mach: 0.85
-  max_acceleration: 12 g
 simulation: {model: 6dof, integrator: dopri, step: 0.005 s, tolerance: 1e-9, max_time: 200 s, output_interval: 0.1 s}
 monte_carlo:
   name: "every distribution"

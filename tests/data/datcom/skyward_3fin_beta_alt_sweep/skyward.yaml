@@ -69,6 +69,9 @@ requirements:
   apogee_tolerance: 100 m       # the band is apogee +- tolerance   [m]
   static_margin_min: 1          # over the whole ascent   [calibers]
   static_margin_max: 2          # [calibers]
+  max_mach: 0.8                 # the aerodynamic tables stop at 0.8
+  # min_rail_exit_speed: 20 m/s
+  # max_acceleration: 15 g
   payload_mass: 4.5 kg          # carried payload (part of the empty mass)   [kg]
 
 optimization:                   # caliber optimize / derive (optional section)
@@ -77,10 +80,7 @@ optimization:                   # caliber optimize / derive (optional section)
   impulse: {min: 4000 N s, max: 12000 N s}
   empty_mass: {min: 18 kg, max: 26 kg}
   fin_size: {min: 0.06 m, max: 0.25 m}     # add frozen: true to keep a variable at its value
-  design_wind: 5 m/s            # cross wind for the static margin at rail exit
-  max_mach: 0.8                 # the aerodynamic tables stop at 0.8
-  # min_rail_exit_speed: 20 m/s
-  # max_acceleration: 15 g
+  design_wind: 5 m/s            # cross wind of the launch-wind check reported at the design
 
 simulation:
   model: 2dof                   # 2dof (point mass) | 6dof (rigid body)
