@@ -1,15 +1,13 @@
 #include "studies/design_study.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
-#include "optimize/derive.hpp"
-#include "optimize/design_problem.hpp"
-#include "optimize/solvers.hpp"
+#include "lib/io/csv.hpp"
 #include "studies/output.hpp"
+#include "studies/plot.hpp"
 
 namespace caliber {
 namespace {
@@ -21,134 +19,190 @@ std::string pad(std::string s, std::size_t width) {
   return s;
 }
 
-std::string csv_text(const std::string& s) { return s.empty() ? "" : "\"" + s + "\""; }
-
 }  // namespace
 
-std::string run_derive_study(const Config& c, int ni, int nm, const std::filesystem::path& dir) {
-  make_output_dir(dir);
+DeriveStudy compute_derive_study(const Config& c, int ni, int nm) {
   const DesignProblem problem(c);
-  const RequirementMap map = derive_requirements(problem, ni, nm);
-  const RequirementsConfig& r = c.requirements;
-  std::ostringstream grid, intervals, out;
-  grid << "impulse_Ns,empty_mass_kg,apogee_m,max_mach,rail_exit_speed_mps,margin_min_cal,"
-          "margin_max_cal,fin_size_min_m,fin_size_max_m,fin_window_note,resized_fin_size_m,"
-          "resized_margin_min_cal,resized_margin_max_cal,resized_apogee_m,status\n";
-  for (std::size_t i = 0; i < map.impulses.size(); ++i) {
-    for (std::size_t j = 0; j < map.masses.size(); ++j) {
-      const MapPoint& p = map.grid[i * map.masses.size() + j];
-      grid << format_number(p.impulse) << ',' << format_number(p.empty_mass) << ','
-           << format_number(p.apogee) << ',' << format_number(p.max_mach) << ','
-           << format_number(p.rail_exit_speed) << ',' << format_number(p.margin_min) << ','
-           << format_number(p.margin_max) << ',' << format_number(p.fins.lower) << ','
-           << format_number(p.fins.upper) << ',' << csv_text(p.fins.note) << ','
-           << format_number(p.resized_fin_size) << ',' << format_number(p.resized_margin_min)
-           << ',' << format_number(p.resized_margin_max) << ','
-           << format_number(p.resized_apogee) << ','
-           << (p.error.empty() ? "ok" : "\"failed: " + p.error + "\"") << '\n';
-    }
-    grid << '\n';
+  DeriveStudy s;
+  s.design = c.name;
+  s.requirements = c.requirements;
+  s.fin_size = problem.point(problem.start()).fin_size;
+  s.constant_thrust = c.motor.is_constant_thrust();
+  s.motor_name = c.motor.name();
+  s.burn_time = c.motor.burn_time();
+  s.map = derive_requirements(problem, ni, nm);
+  for (const MassInterval& iv : s.map.intervals) {
+    s.impulses.push_back({iv.impulse, iv.thrust, iv.burn_time, iv.propellant_mass, iv});
   }
-  write_text_file(dir / "requirement_map.csv", grid.str());
-  const bool constant = c.motor.is_constant_thrust();
-  out << "caliber derive: " << c.name << ", apogee " << r.apogee << " +- " << r.apogee_tolerance
-      << " m above the site, fin size " << f("%.4f", problem.point(problem.start()).fin_size)
-      << " m, "
-      << (constant ? "constant thrust for " + f("%.2f", c.motor.burn_time()) + " s"
-                   : "the curve " + c.motor.name() + " scaled")
+  return s;
+}
+
+std::string format_derive_text(const DeriveStudy& s) {
+  const RequirementsConfig& r = s.requirements;
+  std::ostringstream out;
+  out << "caliber derive: " << s.design << ", apogee " << r.apogee << " +- " << r.apogee_tolerance
+      << " m above the site, fin size " << f("%.4f", s.fin_size) << " m, "
+      << (s.constant_thrust ? "constant thrust for " + f("%.2f", s.burn_time) + " s"
+                            : "the curve " + s.motor_name + " scaled")
       << " (2DOF)\n"
       << "  total impulse   thrust      burn time   propellant   empty mass keeping the apogee "
          "in the band\n"
       << "  [N s]           [N]         [s]         [kg]         [kg]   (* the bound, not the "
          "band)\n";
-  intervals << "impulse_Ns,thrust_N,burn_time_s,propellant_kg,empty_mass_min_kg,empty_mass_max_kg,"
-               "min_is_bound,max_is_bound,note\n";
-  for (const MassInterval& iv : map.intervals) {
-    out << "  " << f("%-15.0f", iv.impulse) << f("%-12.1f", iv.thrust)
-        << f("%-12.3f", iv.burn_time) << f("%-13.3f", iv.propellant_mass);
+  for (const ImpulseRequirement& q : s.impulses) {
+    const MassInterval& iv = q.interval;
+    out << "  " << f("%-15.0f", q.impulse) << f("%-12.1f", q.thrust) << f("%-12.3f", q.burn_time)
+        << f("%-13.3f", q.propellant);
     if (std::isnan(iv.mass_min)) {
       out << "none: " << iv.note << "\n";
     } else {
       out << f("%.3f", iv.mass_min) << (iv.min_clipped ? "*" : "") << " to "
           << f("%.3f", iv.mass_max) << (iv.max_clipped ? "*" : "") << "\n";
     }
-    intervals << format_number(iv.impulse) << ',' << format_number(iv.thrust) << ','
-              << format_number(iv.burn_time) << ',' << format_number(iv.propellant_mass) << ','
-              << format_number(iv.mass_min) << ',' << format_number(iv.mass_max) << ','
-              << (iv.min_clipped ? 1 : 0) << ',' << (iv.max_clipped ? 1 : 0) << ','
-              << csv_text(iv.note) << '\n';
   }
-  write_text_file(dir / "mass_intervals.csv", intervals.str());
-  // The fin window over the grid, in words for the points where it is empty.
-  int empty = 0;
-  for (const MapPoint& p : map.grid) empty += p.error.empty() && p.fins.empty;
+  // The fin window over the grid (fins re-sized per point).
+  std::size_t windows = 0;
+  for (const MapPoint& p : s.map.grid) windows += p.error.empty() && !p.fins.empty;
   out << "  fin sizes meeting the margin requirements (requirement_map.csv, fins re-sized per "
          "point): "
-      << map.grid.size() - static_cast<std::size_t>(empty) << " of " << map.grid.size()
-      << " grid points have a window\n";
-  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  if (gnuplot_available()) {
-    std::ostringstream gp;
-    gp << "# Requirement map written by caliber; rerun with: gnuplot derive.gp\n"
-          "set datafile separator ','\nset terminal pngcairo size 1000,800 font ',10' noenhanced\n"
-          "set output 'requirement_map.png'\nset title 'apogee above the site [m]; band "
-       << r.apogee - r.apogee_tolerance << " to " << r.apogee + r.apogee_tolerance
-       << " m in bold'\n"
-          "set xlabel 'total impulse [N s]'\nset ylabel 'empty mass [kg]'\nset view map\nset "
-          "contour base\n"
-          "unset surface\nset cntrparam levels incremental 0,250,10000\nset table 'contours.dat'\n"
-          "splot 'requirement_map.csv' skip 1 using 1:2:3\nunset table\n"
-          "set cntrparam levels discrete "
-       << r.apogee - r.apogee_tolerance << "," << r.apogee + r.apogee_tolerance
-       << "\nset table 'band.dat'\nsplot 'requirement_map.csv' skip 1 using 1:2:3\nunset table\n"
-          "set datafile separator whitespace\nunset key\nset grid\n"
-          "plot 'contours.dat' using 1:2 with lines lc 'gray', 'band.dat' using 1:2 with lines lw "
-          "3 lc 'red'\n";
-    write_text_file(dir / "derive.gp", gp.str());
-    run_gnuplot(dir / "derive.gp");
-  }
-  out << "wrote " << dir.string() << "/requirement_map.csv, mass_intervals.csv"
-      << (gnuplot_available() ? ", requirement_map.png" : "") << "\n";
+      << windows << " of " << s.map.grid.size() << " grid points have a window\n";
   return out.str();
 }
 
-OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
-                                   const std::filesystem::path& dir) {
+std::string requirement_map_csv(const DeriveStudy& s) {
+  const RequirementMap& map = s.map;
+  CsvWriter csv;
+  csv.header({"impulse_Ns", "empty_mass_kg", "apogee_m", "max_mach", "rail_exit_speed_mps",
+              "margin_min_cal", "margin_max_cal", "fin_size_min_m", "fin_size_max_m",
+              "fin_window_note", "resized_fin_size_m", "resized_margin_min_cal",
+              "resized_margin_max_cal", "resized_apogee_m", "status"});
+  for (std::size_t i = 0; i < map.impulses.size(); ++i) {
+    for (std::size_t j = 0; j < map.masses.size(); ++j) {
+      const MapPoint& p = map.grid[i * map.masses.size() + j];
+      csv.numbers({p.impulse, p.empty_mass, p.apogee, p.max_mach, p.rail_exit_speed,
+                   p.margin_min, p.margin_max, p.fins.lower, p.fins.upper});
+      csv.text(p.fins.note);
+      csv.numbers({p.resized_fin_size, p.resized_margin_min, p.resized_margin_max,
+                   p.resized_apogee});
+      if (p.error.empty()) {
+        csv.text("ok");
+      } else {
+        csv.quoted("failed: " + p.error);
+      }
+      csv.end_row();
+    }
+    csv.blank_line();
+  }
+  return csv.take();
+}
+
+std::string mass_intervals_csv(const DeriveStudy& s) {
+  CsvWriter csv;
+  csv.header({"impulse_Ns", "thrust_N", "burn_time_s", "propellant_kg", "empty_mass_min_kg",
+              "empty_mass_max_kg", "min_is_bound", "max_is_bound", "note"});
+  for (const ImpulseRequirement& q : s.impulses) {
+    csv.numbers({q.impulse, q.thrust, q.burn_time, q.propellant, q.interval.mass_min,
+                 q.interval.mass_max})
+        .integer(q.interval.min_clipped ? 1 : 0)
+        .integer(q.interval.max_clipped ? 1 : 0)
+        .text(q.interval.note)
+        .end_row();
+  }
+  return csv.take();
+}
+
+std::string derive_gnuplot_script(const DeriveStudy& s) {
+  const RequirementsConfig& r = s.requirements;
+  const std::string low = format_number(r.apogee - r.apogee_tolerance);
+  const std::string high = format_number(r.apogee + r.apogee_tolerance);
+  std::ostringstream gp;
+  gp << "# Requirement map written by caliber; rerun with: gnuplot derive.gp\n"
+        "set datafile separator ','\nset terminal pngcairo size 1000,800 font ',10' noenhanced\n"
+        "set output 'requirement_map.png'\nset title 'apogee above the site [m]; band "
+     << low << " to " << high
+     << " m in bold'\n"
+        "set xlabel 'total impulse [N s]'\nset ylabel 'empty mass [kg]'\nset view map\nset "
+        "contour base\n"
+        "unset surface\nset cntrparam levels incremental 0,250,10000\nset table 'contours.dat'\n"
+        "splot 'requirement_map.csv' skip 1 using 1:2:3\nunset table\n"
+        "set cntrparam levels discrete "
+     << low << "," << high
+     << "\nset table 'band.dat'\nsplot 'requirement_map.csv' skip 1 using 1:2:3\nunset table\n"
+        "set datafile separator whitespace\nunset key\nset grid\n"
+        "plot 'contours.dat' using 1:2 with lines lc 'gray', 'band.dat' using 1:2 with lines lw "
+        "3 lc 'red'\n";
+  return gp.str();
+}
+
+std::string run_derive_study(const Config& c, int ni, int nm, const std::filesystem::path& dir) {
   make_output_dir(dir);
+  const DeriveStudy s = compute_derive_study(c, ni, nm);
+  write_text_file(dir / "requirement_map.csv", requirement_map_csv(s));
+  write_text_file(dir / "mass_intervals.csv", mass_intervals_csv(s));
+  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
+  bool plotted = false;
+  if (gnuplot_available()) {
+    write_text_file(dir / "derive.gp", derive_gnuplot_script(s));
+    plotted = run_gnuplot(dir / "derive.gp");
+  }
+  return format_derive_text(s) + "wrote " + dir.string() +
+         "/requirement_map.csv, mass_intervals.csv" + (plotted ? ", requirement_map.png" : "") +
+         "\n";
+}
+
+OptimizeStudy compute_optimize_study(const Config& c, bool verify) {
   const OptimizationConfig& o = c.optimization;
-  std::ostringstream out;
-  OptimizeOutcome result;
-  Verification verification;
+  OptimizeStudy s;
+  s.design_name = c.name;
+  s.optimization = o;
+  s.requirements = c.requirements;
+  s.verify = verify;
   Config base = c;  // the problem the last pass solved (target and band corrected by the 6DOF)
   if (verify) {
-    verification = verify_with_6dof(c, o.solver);
-    const VerificationStep& last = verification.steps.back();
-    result.solution = last.solution;
+    s.verification = verify_with_6dof(c, o.solver);
+    const VerificationStep& last = s.verification.steps.back();
+    s.solution = last.solution;
     base.requirements.apogee = last.target_2dof;
     base.requirements.static_margin_min = last.margin_min_2dof;
     base.requirements.static_margin_max = last.margin_max_2dof;
-    result.six = verification.six;
   } else {
-    result.solution = solve_requirements(c, o.solver);
+    s.solution = solve_requirements(c, o.solver);
   }
-  const SolverResult& sol = result.solution.result;
+  const DesignPoint& x = s.solution.result.point;
   const DesignProblem problem(base), asked(c);
-  const DesignEvaluation e = problem.evaluate(sol.point);
-  result.two = asked.evaluate(sol.point);
-  const Config design = problem.design_config(sol.point);
-  result.diagnosis = diagnose(c, result.solution, o.solver);
-  if (result.six) result.verdict = make_verdict(asked, result.two, result.six, std::nullopt);
-  // Feasible: the design meets every requirement as asked (the 2DOF optimum).
-  result.feasible = true;
-  for (const Requirement& q : asked.requirements()) result.feasible &= q.met(q.value(result.two));
+  s.checks = asked.requirements();
+  s.free_names = problem.free_names();
+  s.evaluation = problem.evaluate(x);
+  s.two = asked.evaluate(x);
+  // The design as a complete configuration, requirements as asked (not the corrected target).
+  s.design = problem.design_config(x);
+  s.design.requirements = c.requirements;
+  s.diagnosis = diagnose(c, s.solution, o.solver);
+  if (verify) s.verdict = make_verdict(asked, s.two, s.verification.six, std::nullopt);
+  s.feasible = true;
+  for (const Requirement& q : s.checks) s.feasible = s.feasible && q.met(q.value(s.two));
+  const std::vector<double> lo = problem.lower(), hi = problem.upper(), z = problem.scaled(x);
+  for (std::size_t k = 0; k < s.free_names.size() && k < z.size(); ++k) {
+    if (z[k] <= lo[k] + 1e-6) s.at_bounds.push_back(s.free_names[k] + " at its lower bound");
+    if (z[k] >= hi[k] - 1e-6) s.at_bounds.push_back(s.free_names[k] + " at its upper bound");
+  }
+  return s;
+}
+
+std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
+  const OptimizationConfig& o = s.optimization;
+  const SolverResult& sol = s.solution.result;
+  const DesignEvaluation& e = s.evaluation;
+  const FinConfig& fins = s.design.rocket.fins;
   static const char* objectives[] = {"minimum total impulse", "minimum lift-off mass",
                                      "robust centre"};
-  out << "caliber optimize: " << c.name << ", objective "
+  std::ostringstream out;
+  out << "caliber optimize: " << s.design_name << ", objective "
       << objectives[static_cast<int>(o.objective)] << ", " << sol.solver
-      << "\n  solver status: " << sol.status << "; " << result.solution.evaluations
-      << " 2DOF flights, " << f("%.3f", result.solution.seconds) << " s\n";
+      << "\n  solver status: " << sol.status << "; " << s.solution.evaluations
+      << " 2DOF flights, " << f("%.3f", s.solution.seconds) << " s\n";
   out << "  free variables:";
-  for (const auto& n : problem.free_names()) out << " " << n;
+  for (const auto& n : s.free_names) out << " " << n;
   out << "\n\ndesign\n"
       << "  total impulse        " << f("%10.1f", e.point.impulse) << " N s\n"
       << "  average thrust       " << f("%10.1f", e.thrust) << " N\n"
@@ -159,10 +213,9 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
       << "  CG loaded -> empty   " << f("%10.4f", e.cg_loaded) << " -> " << f("%.4f", e.cg_empty)
       << " m\n"
       << "  fin size D           " << f("%10.4f", e.point.fin_size) << " m (root "
-      << f("%.4f", design.rocket.fins.root_chord) << ", tip "
-      << f("%.4f", design.rocket.fins.tip_chord) << ", span " << f("%.4f", design.rocket.fins.span)
-      << ", sweep length " << f("%.4f", design.rocket.fins.sweep_length) << " m, "
-      << design.rocket.fins.count << " fins" << (e.fin_mass > 0 ? ", " + f("%.3f", e.fin_mass) + " kg" : "")
+      << f("%.4f", fins.root_chord) << ", tip " << f("%.4f", fins.tip_chord) << ", span "
+      << f("%.4f", fins.span) << ", sweep length " << f("%.4f", fins.sweep_length) << " m, "
+      << fins.count << " fins" << (e.fin_mass > 0 ? ", " + f("%.3f", e.fin_mass) + " kg" : "")
       << ")\n\n2DOF flight at the design\n"
       << "  apogee " << f("%.1f", e.flight.apogee) << " m, max speed "
       << f("%.1f", e.flight.max_speed) << " m/s, max Mach " << f("%.3f", e.flight.max_mach)
@@ -170,7 +223,7 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
       << f("%.2f", e.flight.rail_exit_speed) << " m/s, thrust-to-weight "
       << f("%.2f", e.thrust_to_weight) << "\n";
   // The margin and what it is made of.
-  const MarginBudget& b = result.diagnosis.budget;
+  const MarginBudget& b = s.diagnosis.budget;
   const LaunchWindLimit& lw = b.launch_wind;
   out << "  static margin over the ascent (alpha -> 0, Mach flown): "
       << f("%.3f", e.margins.min.margin) << " to " << f("%.3f", e.margins.max.margin)
@@ -190,20 +243,21 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
               : (lw.kind == LaunchWindLimit::Kind::beyond_range ? "above " : "") +
                     f("%.2f", lw.wind) + " m/s (alpha " + f("%.1f", rad_to_deg(lw.alpha)) +
                     " deg)")
-      << (c.requirements.min_launch_wind
-              ? ", required " + f("%.2f", *c.requirements.min_launch_wind) + " m/s"
+      << (s.requirements.min_launch_wind
+              ? ", required " + f("%.2f", *s.requirements.min_launch_wind) + " m/s"
               : std::string(", not required (requirements.min_launch_wind)"))
       << "\n";
-  const FinWindow& w = result.diagnosis.fins;
+  const FinWindow& w = s.diagnosis.fins;
   out << "  fin window at this impulse and empty mass: ";
   if (!w.empty) {
-    out << "D " << f("%.4f", w.lower) << " to " << f("%.4f", w.upper) << " m";
+    out << "D " << f("%.4f", w.lower) << (w.lower_clipped ? " (the bound)" : "") << " to "
+        << f("%.4f", w.upper) << (w.upper_clipped ? " (the bound)" : "") << " m";
   } else {
     out << "none";
   }
   out << (w.note.empty() ? "" : " (" + w.note + ")") << "\n\nrequirements\n";
-  for (const Requirement& q : asked.requirements()) {
-    const double v = q.value(result.two);
+  for (const Requirement& q : s.checks) {
+    const double v = q.value(s.two);
     const bool ok = q.met(v);
     const double margin = q.sense == Requirement::Sense::target
                               ? q.scale - std::abs(v - q.limit)
@@ -214,51 +268,54 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
         << f("%9.3f", margin) << "  " << (ok ? "pass" : "FAIL") << (active ? ", active" : "")
         << "\n";
   }
-  const std::vector<double> lo = problem.lower(), hi = problem.upper();
-  std::string at_bounds;
-  for (std::size_t k = 0; k < problem.free_names().size(); ++k) {
-    const std::vector<double> z = problem.scaled(sol.point);
-    if (z[k] <= lo[k] + 1e-6) at_bounds += " " + problem.free_names()[k] + " at its lower bound;";
-    if (z[k] >= hi[k] - 1e-6) at_bounds += " " + problem.free_names()[k] + " at its upper bound;";
+  if (!s.at_bounds.empty()) {
+    out << "  active bounds:";
+    for (const std::string& a : s.at_bounds) out << " " << a << ";";
+    out << "\n";
   }
-  if (!at_bounds.empty()) out << "  active bounds:" << at_bounds << "\n";
-  if (result.feasible) {
+  if (s.feasible) {
     out << "\nresult: FEASIBLE design (" << sol.status << ")\n";
   } else {
     out << "\nresult: INFEASIBLE - no design within the bounds meets every requirement; shown is "
            "the least-violation design (phase one: smallest sum of squared violations, "
-        << f("%.4g", result.solution.violation)
+        << f("%.4g", s.solution.violation)
         << "; phase two: the objective among those designs)\n"
         << "what would make it feasible, one requirement at a time:\n";
-    for (const Relaxation& x : result.diagnosis.relaxations) out << "  " << x.text << "\n";
+    for (const Relaxation& r : s.diagnosis.relaxations) out << "  " << r.text << "\n";
   }
-  if (!verification.steps.empty()) {
+  if (!s.verification.steps.empty()) {
     out << "\n6DOF verification (2DOF target and band corrected by the 6DOF's differences)\n"
         << "  iteration  2DOF target [m]  2DOF band [cal]  2DOF apogee [m]  6DOF apogee [m]\n";
-    for (const VerificationStep& s : verification.steps) {
-      out << "  " << f("%-9.0f", s.iteration) << f("%17.1f", s.target_2dof) << "  "
-          << f("%6.4f", s.margin_min_2dof) << "-"
-          << (s.margin_max_2dof ? f("%6.4f", *s.margin_max_2dof) : std::string("none  "))
-          << f("%17.1f", s.apogee_2dof) << f("%17.1f", s.apogee_6dof) << "\n";
+    for (const VerificationStep& v : s.verification.steps) {
+      out << "  " << f("%-9.0f", v.iteration) << f("%17.1f", v.target_2dof) << "  "
+          << f("%6.4f", v.margin_min_2dof) << "-"
+          << (v.margin_max_2dof ? f("%6.4f", *v.margin_max_2dof) : std::string("none  "))
+          << f("%17.1f", v.apogee_2dof) << f("%17.1f", v.apogee_6dof) << "\n";
     }
   }
-  if (result.verdict) {
-    out << "\nverdict: " << result.verdict->summary << "\n";
-    for (const std::string& line : result.verdict->failures()) out << "  FAIL " << line << "\n";
+  if (s.verdict) {
+    out << "\nverdict (2DOF and 6DOF): " << s.verdict->summary << "\n";
+    for (const std::string& line : s.verdict->failures()) out << "  FAIL " << line << "\n";
   }
   if (stats) {
-    out << "\nstatistics: " << result.solution.evaluations << " 2DOF flights, " << sol.iterations
-        << " solver evaluations, " << f("%.1f", result.solution.seconds * 1e3) << " ms"
-        << (!verification.steps.empty() ? " (last verification pass)" : "") << "\n";
+    out << "\nstatistics: " << s.solution.evaluations << " 2DOF flights, " << sol.iterations
+        << " solver evaluations, " << f("%.1f", s.solution.seconds * 1e3) << " ms"
+        << (!s.verification.steps.empty() ? " (last verification pass)" : "") << "\n";
   }
-  // The design as a complete configuration, requirements as asked (not the corrected target).
-  Config written = design;
-  written.requirements = c.requirements;
-  write_text_file(dir / "design.yaml", resolved_config_yaml(written));
+  return out.str();
+}
+
+OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
+                                   const std::filesystem::path& dir) {
+  make_output_dir(dir);
+  OptimizeOutcome outcome;
+  outcome.study = compute_optimize_study(c, verify);
+  write_text_file(dir / "design.yaml", resolved_config_yaml(outcome.study.design));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  out << "wrote " << (dir / "design.yaml").string() << " (takes caliber sim and caliber mc)\n";
-  result.text = out.str();
-  return result;
+  outcome.feasible = outcome.study.feasible;
+  outcome.text = format_optimize_text(outcome.study, stats) + "wrote " +
+                 (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)\n";
+  return outcome;
 }
 
 }  // namespace caliber

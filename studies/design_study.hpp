@@ -1,34 +1,95 @@
 #pragma once
-// The requirement-derivation and optimization commands: tables, files and plots.
+// The requirement-derivation and optimization commands. Each study is computed into a result
+// struct; the printed text, the CSV files and the gnuplot script are rendered from it.
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "lib/io/config.hpp"
 #include "optimize/derive.hpp"
+#include "optimize/design_problem.hpp"
 #include "optimize/diagnosis.hpp"
 #include "optimize/solvers.hpp"
 #include "optimize/verdict.hpp"
 
 namespace caliber {
 
-/// Result of `caliber optimize`: the exit code's feasibility, the printed text, and what the
-/// design job's verdict needs (the design's 2DOF evaluation and its 6DOF check).
-struct OptimizeOutcome {
-  bool feasible = false;
-  std::string text;
-  DesignSolution solution;
-  Diagnosis diagnosis;
-  DesignEvaluation two;            ///< the design against the requirements as configured
-  std::optional<SixDofCheck> six;  ///< with verification
-  std::optional<Verdict> verdict;  ///< with verification (no Monte Carlo)
+/// One impulse of the requirement map: the motor the design would have and the empty masses
+/// that keep the apogee in the band.
+struct ImpulseRequirement {
+  double impulse = 0.0;     ///< [N s]
+  double thrust = 0.0;      ///< [N] average thrust of the motor of this impulse
+  double burn_time = 0.0;   ///< [s]
+  double propellant = 0.0;  ///< [kg]
+  MassInterval interval;
 };
 
-/// The requirement map over impulse x empty mass and the empty-mass interval per impulse.
+/// The requirement map, the empty-mass interval per impulse and the fin-size window per point.
+struct DeriveStudy {
+  std::string design;
+  RequirementsConfig requirements;
+  double fin_size = 0.0;  ///< [m] the map's (nominal) fin size
+  bool constant_thrust = true;
+  std::string motor_name;
+  double burn_time = 0.0;  ///< [s] the design's
+  RequirementMap map;
+  std::vector<ImpulseRequirement> impulses;
+};
+
+/// Flies the map. The motor of each impulse is the one the design problem builds (constant
+/// thrust keeps its burn time, a curve with scaling thrust keeps its burn time, with scaling
+/// time its thrust), so the printed thrust is the thrust that was flown.
+DeriveStudy compute_derive_study(const Config& config, int impulse_points, int mass_points);
+std::string format_derive_text(const DeriveStudy& study);
+/// requirement_map.csv: impulse x empty mass blocks (a blank line between impulses), with the
+/// margins over the ascent, the fin-size window and the margins with the fins re-sized.
+std::string requirement_map_csv(const DeriveStudy& study);
+/// mass_intervals.csv: per impulse, the motor and the empty-mass interval (edges that are the
+/// bound flagged).
+std::string mass_intervals_csv(const DeriveStudy& study);
+std::string derive_gnuplot_script(const DeriveStudy& study);
+
+/// Computes the map, writes requirement_map.csv, mass_intervals.csv, the resolved
+/// configuration and the plot to `dir`, and returns the printed text.
 std::string run_derive_study(const Config& config, int impulse_points, int mass_points,
                              const std::filesystem::path& dir);
 
-/// Optimizes the design, reports it (design, flight, margins, active constraints, feasibility)
-/// and writes design.yaml; with `verify`, runs the 6DOF verification loop.
+/// An optimized design and what it does.
+struct OptimizeStudy {
+  std::string design_name;
+  OptimizationConfig optimization;
+  RequirementsConfig requirements;      ///< as asked
+  std::vector<Requirement> checks;      ///< design_requirements as asked
+  DesignSolution solution;              ///< the optimum, or the least-violation design
+  std::vector<std::string> free_names;
+  /// The design in the problem the last pass solved (the 6DOF-corrected target and band).
+  DesignEvaluation evaluation;
+  DesignEvaluation two;  ///< the same design against the requirements as asked
+  Config design;         ///< the design as a complete configuration (requirements as asked)
+  Diagnosis diagnosis;   ///< margin budget, fin window, launch wind; relaxations if infeasible
+  bool feasible = false;  ///< the 2DOF design meets every requirement as asked
+  std::vector<std::string> at_bounds;  ///< "impulse at its lower bound", ...
+  bool verify = false;
+  Verification verification;       ///< the 6DOF loop's passes and its last design's check
+  std::optional<Verdict> verdict;  ///< with verification: 2DOF and 6DOF (no Monte Carlo)
+};
+
+/// Optimizes the design (the least-violation design when nothing is feasible); with `verify`,
+/// runs the 6DOF verification loop and gives the verdict of the 2DOF and 6DOF checks.
+OptimizeStudy compute_optimize_study(const Config& config, bool verify);
+/// The printed report (design, flight, margin budget, requirements, diagnosis, verification).
+std::string format_optimize_text(const OptimizeStudy& study, bool stats);
+
+/// Result of `caliber optimize`: the exit code's feasibility, the printed text, and the study
+/// (the design job's verdict needs its 2DOF evaluation and 6DOF check).
+struct OptimizeOutcome {
+  bool feasible = false;
+  std::string text;
+  OptimizeStudy study;
+};
+
+/// Optimizes the design, reports it and writes design.yaml and the resolved configuration.
 OptimizeOutcome run_optimize_study(const Config& config, bool verify, bool stats,
                                    const std::filesystem::path& dir);
 

@@ -3,12 +3,16 @@
 // designs (the built-in example and a second, different rocket), a least-violation point known
 // by an independent one-dimensional search, the diagnosis of an infeasible problem (each
 // relaxation checked to be the nearest that works), the verdict, and the derivation map.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "lib/core/errors.hpp"
 #include "lib/io/config.hpp"
+#include "lib/io/csv.hpp"
 #include "lib/mass/component.hpp"
 #include "lib/mass/mass_model.hpp"
 #include "optimize/derive.hpp"
@@ -413,17 +417,19 @@ TEST_CASE("Requirement derivation: band edges, clipped intervals, fins re-sized 
 }
 
 TEST_CASE("caliber optimize reports in words and numbers", "[optimize]") {
-  const OptimizeOutcome ok = run_optimize_study(load_example_config(), false, false,
-                                                "test-out/optimize-1");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("caliber-test-optimize-" + std::to_string(getpid()));
+  const OptimizeOutcome ok =
+      run_optimize_study(load_example_config(), false, false, dir / "optimize-1");
   CHECK(ok.feasible);
   CHECK_THAT(ok.text, Contains("FEASIBLE design") && Contains("margin budget") &&
                           Contains("launch-wind limit") && Contains("fin window"));
-  const OptimizeOutcome bad = run_optimize_study(windy_example(), false, false,
-                                                 "test-out/optimize-2");
+  const OptimizeOutcome bad = run_optimize_study(windy_example(), false, false, dir / "optimize-2");
   CHECK_FALSE(bad.feasible);
   CHECK_THAT(bad.text, Contains("INFEASIBLE") && Contains("least-violation design") &&
                            Contains("the upper static-margin limit would have to be") &&
                            Contains("the largest launch wind") && Contains("FAIL"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("Fins that cannot fit and flights that fail are reported", "[optimize]") {
@@ -438,4 +444,43 @@ TEST_CASE("Fins that cannot fit and flights that fail are reported", "[optimize]
   CHECK(p.upper_bound(2) == Approx((2.38 - 0.254) / 2).epsilon(1e-8));
   REQUIRE(p.notes().size() == 1);
   CHECK_THAT(p.notes()[0], Contains("lowered to"));
+}
+
+TEST_CASE("derive reports the motor that was flown for each impulse", "[optimize][derive]") {
+  // Issue 10, defect 5: with `scaling: time` the thrust column was scaled with the impulse,
+  // though such a curve keeps its thrust and stretches its burn time.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("caliber-test-derive-" + std::to_string(getpid()));
+  const std::string eng =
+      std::string(CALIBER_SOURCE_DIR).append("/examples/motors/Cesaroni_7579M1520-P.eng");
+  struct Case {
+    std::vector<Override> set;
+    bool keeps_thrust;  // scaling time (else the burn time is kept: thrust = I / t_b)
+  };
+  const std::vector<Case> cases{
+      {{{"motor.file", eng}, {"motor.scaling", "time"}}, true},
+      {{{"motor.file", eng}, {"motor.scaling", "thrust"}}, false},
+      {{}, false},  // the example's constant thrust: 1706 N for 4.6 s
+  };
+  for (const Case& k : cases) {
+    const Config c = load_example_config(k.set);
+    std::filesystem::remove_all(dir);
+    run_derive_study(c, 3, 2, dir);
+    const std::vector<CsvRecord> rows = read_csv_file(dir / "mass_intervals.csv");
+    REQUIRE(rows.size() == 4);
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double impulse = csv_number(rows[i].fields[0]);
+      const double thrust = csv_number(rows[i].fields[1]);
+      const double burn_time = csv_number(rows[i].fields[2]);
+      const double propellant = csv_number(rows[i].fields[3]);
+      const double k_i = impulse / c.motor.total_impulse();
+      INFO(c.motor.name() << " at " << impulse << " N s");
+      // Relative 1e-9: the rescaled curve's integrals, exact but for rounding.
+      CHECK(thrust ==
+            Approx(c.motor.average_thrust() * (k.keeps_thrust ? 1.0 : k_i)).epsilon(1e-9));
+      CHECK(propellant == Approx(c.motor.propellant_mass() * k_i).epsilon(1e-9));
+      CHECK(burn_time == Approx(c.motor.burn_time() * (k.keeps_thrust ? k_i : 1.0)).epsilon(1e-9));
+    }
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -372,11 +372,11 @@ void describe_grid(ConfigVisitor& v, AeroGridSpec& g) {
   v.quantity(
       {"beta_max", "largest sideslip angle", Quantity::angle, "deg", positive(deg_to_rad(30.0))},
       g.beta_max, deg_to_rad(20.0));
-  // Empty: the envelope the design can fly, 1.2 x optimization.max_mach and at least Mach 2
+  // Empty: the envelope the design can fly, 1.2 x requirements.max_mach and at least Mach 2
   // (default_mach_axis, lib/aero/aero_tables.hpp), filled in when the file is resolved.
   v.quantity_list({"mach",
                    "Mach numbers of the tables, increasing (default: from 0.05 to 1.2 x "
-                   "optimization.max_mach and at least 2, dense through Mach 1)",
+                   "requirements.max_mach and at least 2, dense through Mach 1)",
                    Quantity::dimensionless, "", positive(SemiEmpiricalAero::kMaxMach)},
                   g.mach, std::vector<double>{});
   if (v.reading()) {
