@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "optimize/diagnosis.hpp"
 #include "optimize/design_problem.hpp"
+#include "optimize/diagnosis.hpp"
 #include "optimize/solvers.hpp"
 #include "optimize/verdict.hpp"
 
@@ -25,7 +25,7 @@ struct MapPoint {
   /// the smallest that meet them, or, where none does, the size that splits the band's
   /// violations equally (the least-violation choice); the margins and apogee with them.
   FinWindow fins;
-  double resized_fin_size = kNaN;  ///< [m]
+  double resized_fin_size = kNaN;                               ///< [m]
   double resized_margin_min = kNaN, resized_margin_max = kNaN;  ///< [cal]
   double resized_apogee = kNaN;                                 ///< [m]
   std::string error;  ///< why the flight failed, if it did
@@ -59,9 +59,9 @@ RequirementMap derive_requirements(const DesignProblem& problem, int impulse_poi
 /// One pass of the verification loop.
 struct VerificationStep {
   int iteration = 0;
-  double target_2dof = 0.0;  ///< [m] apogee target given to the 2DOF optimizer
-  double margin_min_2dof = 0.0;                 ///< [cal] band given to the 2DOF optimizer
-  std::optional<double> margin_max_2dof;        ///< [cal]
+  double target_2dof = 0.0;               ///< [m] apogee target given to the 2DOF optimizer
+  double margin_min_2dof = 0.0;           ///< [cal] band given to the 2DOF optimizer
+  std::optional<double> margin_max_2dof;  ///< [cal]
   DesignSolution solution;
   double apogee_2dof = 0.0, apogee_6dof = NAN;  ///< [m]
 };

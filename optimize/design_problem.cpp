@@ -93,8 +93,8 @@ std::string Requirement::text() const {
 // What the empty mass leaves for the parts that scale with it (DesignEvaluation), and the
 // mass of those parts at the nominal scale; NaN when the masses are given values.
 struct StructureSlack {
-  double slack = kNaN;      // [kg]
-  double scalable = kNaN;   // [kg] structure (adjust: structure) or every part (ballast)
+  double slack = kNaN;     // [kg]
+  double scalable = kNaN;  // [kg] structure (adjust: structure) or every part (ballast)
 };
 
 StructureSlack structure_slack(const MassModelParameters& p) {
@@ -140,8 +140,8 @@ std::vector<Requirement> design_requirements(const Config& config) {
                    *r.min_rail_exit_speed, *r.min_rail_exit_speed, "m/s"});
   }
   if (r.max_acceleration) {
-    out.push_back({Kind::max_acceleration, Sense::at_most, "max acceleration",
-                   *r.max_acceleration, *r.max_acceleration, "m/s^2"});
+    out.push_back({Kind::max_acceleration, Sense::at_most, "max acceleration", *r.max_acceleration,
+                   *r.max_acceleration, "m/s^2"});
   }
   if (r.min_thrust_to_weight) {
     out.push_back({Kind::min_thrust_to_weight, Sense::at_least, "thrust-to-weight",
@@ -150,10 +150,13 @@ std::vector<Requirement> design_requirements(const Config& config) {
   const StructureSlack s = structure_slack(config.mass_parameters());
   if (!std::isnan(s.slack)) {
     const bool ballast = config.rocket.mass.adjust == EmptyMassAdjust::ballast;
-    Requirement q{Kind::structure_mass, Sense::at_least,
-                  ballast ? "ballast (empty mass - the parts)"
-                          : "structure (empty mass - the fixed parts)",
-                  0.0, std::max(s.scalable, 1e-3), "kg"};
+    Requirement q{
+        Kind::structure_mass,
+        Sense::at_least,
+        ballast ? "ballast (empty mass - the parts)" : "structure (empty mass - the fixed parts)",
+        0.0,
+        std::max(s.scalable, 1e-3),
+        "kg"};
     q.physical = true;
     out.push_back(q);
   }
@@ -183,14 +186,15 @@ DesignProblem::DesignProblem(const Config& config, ProblemOptions options)
                                     : rk.length - rk.boattail_length - f.position;
     // (1e-9 short of touching, which the aerodynamic model's own check would reject by a
     // rounding error)
-    const double fit = (1.0 - 1e-9) * (f.shape == FinShape::clipped_delta
-                                           ? 0.5 * room
-                                           : room * f.span / f.root_chord);
+    const double fit =
+        (1.0 - 1e-9) *
+        (f.shape == FinShape::clipped_delta ? 0.5 * room : room * f.span / f.root_chord);
     if (!(fit > lo_[2])) {
-      throw InputError("optimization.fin_size: no fin size in the bounds fits on the body: the "
-                       "root chord of the smallest (" + fmt(lo_[2]) + " m) already reaches " +
-                       (f.flush_aft ? "the nose" : "the aft end") + " (the largest that fits: " +
-                       fmt(fit) + " m)");
+      throw InputError(
+          "optimization.fin_size: no fin size in the bounds fits on the body: the "
+          "root chord of the smallest (" +
+          fmt(lo_[2]) + " m) already reaches " + (f.flush_aft ? "the nose" : "the aft end") +
+          " (the largest that fits: " + fmt(fit) + " m)");
     }
     if (fit < hi_[2]) {
       notes_.push_back("the fin-size bound " + fmt(hi_[2]) + " m is lowered to " + fmt(fit) +
@@ -235,18 +239,17 @@ DesignProblem::DesignProblem(const Config& config, ProblemOptions options)
     const bool relaxed = static_cast<int>(i) == options_.relax_requirement;
     if (q.sense == Sense::target && (relaxed || relaxation(i) > 0.0)) {
       const std::string by = relaxed ? "r" : fmt(relaxation(i));
-      constraint_info_.push_back({"apogee above " + fmt(q.limit) + " m - " + by + " x " +
-                                      fmt(q.scale) + " m",
-                                  false});
-      constraint_info_.push_back({"apogee below " + fmt(q.limit) + " m + " + by + " x " +
-                                      fmt(q.scale) + " m",
-                                  false});
+      constraint_info_.push_back(
+          {"apogee above " + fmt(q.limit) + " m - " + by + " x " + fmt(q.scale) + " m", false});
+      constraint_info_.push_back(
+          {"apogee below " + fmt(q.limit) + " m + " + by + " x " + fmt(q.scale) + " m", false});
     } else if (q.sense == Sense::target) {
       constraint_info_.push_back({"apogee = " + fmt(q.limit) + " m", true});
     } else {
       std::string name = q.text();
       if (relaxed) name += ", relaxed by r";
-      if (relaxation(i) > 0.0) name += ", relaxed by " + fmt(relaxation(i) * q.scale) + " " + q.unit;
+      if (relaxation(i) > 0.0)
+        name += ", relaxed by " + fmt(relaxation(i) * q.scale) + " " + q.unit;
       constraint_info_.push_back({name, false});
     }
   }
@@ -296,9 +299,10 @@ std::vector<double> DesignProblem::scaled(const DesignPoint& p) const {
   const std::array<double, 4> v{p.impulse, p.empty_mass, p.fin_size, p.cg_travel_factor};
   std::vector<double> z;
   for (int i : free_) {
-    z.push_back(std::clamp((v[static_cast<std::size_t>(i)] - lo_[static_cast<std::size_t>(i)]) /
-                               (hi_[static_cast<std::size_t>(i)] - lo_[static_cast<std::size_t>(i)]),
-                           0.0, 1.0));
+    z.push_back(
+        std::clamp((v[static_cast<std::size_t>(i)] - lo_[static_cast<std::size_t>(i)]) /
+                       (hi_[static_cast<std::size_t>(i)] - lo_[static_cast<std::size_t>(i)]),
+                   0.0, 1.0));
   }
   return z;
 }
@@ -499,8 +503,8 @@ double DesignProblem::assemble(const std::vector<double>& z, const Base& b,
     // exactly), so that phase one keeps bounds alone and every solver solves the same problem.
     double v = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double s = requirements_[i].sense == Sense::target ? b.rows[i]
-                                                               : std::max(b.rows[i], 0.0);
+      const double s =
+          requirements_[i].sense == Sense::target ? b.rows[i] : std::max(b.rows[i], 0.0);
       v += (requirements_[i].physical ? kPhysicalWeight : 1.0) * s * s;
     }
     return v;

@@ -81,7 +81,7 @@ struct Requirement {
   /// One unit of scaled violation: the apogee tolerance, 1 cal for the margins, the limit
   /// itself for the rest (relative).
   double scale = 1.0;
-  std::string unit;  ///< "m", "cal", "m/s", "m/s^2", ""
+  std::string unit;       ///< "m", "cal", "m/s", "m/s^2", ""
   bool physical = false;  ///< a limit of the model, not of the rules (structure_mass)
 
   /// The quantity measured on a design.

@@ -177,8 +177,8 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
   for (std::size_t i = 0; i < req.size(); ++i) {
     const Requirement& q = req[i];
     if (q.physical || q.met(q.value(e))) continue;
-    margin_binds |= q.kind == Kind::margin_min || q.kind == Kind::margin_max ||
-                    q.kind == Kind::launch_wind;
+    margin_binds |=
+        q.kind == Kind::margin_min || q.kind == Kind::margin_max || q.kind == Kind::launch_wind;
     apogee_binds |= q.kind == Kind::apogee;
     // The nearest relaxation of this requirement alone: min r with its row <= r and every
     // other requirement held.
@@ -201,8 +201,8 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
           x.what = "apogee";
           x.needed = er.flight.apogee;
           x.text = "the apogee nearest the target that meets the other requirements is " +
-                   fixed(er.flight.apogee, 1) + " m (band " + fixed(q.limit - q.scale, 0) +
-                   " to " + fixed(q.limit + q.scale, 0) + " m)";
+                   fixed(er.flight.apogee, 1) + " m (band " + fixed(q.limit - q.scale, 0) + " to " +
+                   fixed(q.limit + q.scale, 0) + " m)";
           break;
         case Kind::margin_min:
           x.what = "lower limit of the static margin";
@@ -266,12 +266,11 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
       full.cg_travel_factor = 1.0;
       const DesignEvaluation ef = p.evaluate(full);
       const double own = (ef.cg_loaded - ef.cg_empty) / d;
-      x.text = x.suffices
-                   ? "the CG must travel no more than " + fixed(x.needed, 3) + " cal (" +
-                         fixed(1e3 * x.needed * d, 1) + " mm) from ignition to burnout, " +
-                         fixed(100 * r.point.cg_travel_factor, 1) + " % of the " +
-                         fixed(own, 3) + " cal this design's propellant gives"
-                   : "even a CG that did not travel would not meet every requirement";
+      x.text = x.suffices ? "the CG must travel no more than " + fixed(x.needed, 3) + " cal (" +
+                                fixed(1e3 * x.needed * d, 1) + " mm) from ignition to burnout, " +
+                                fixed(100 * r.point.cg_travel_factor, 1) + " % of the " +
+                                fixed(own, 3) + " cal this design's propellant gives"
+                          : "even a CG that did not travel would not meet every requirement";
     } catch (const SimulationError& err) {
       x.text = "the CG-travel relaxation could not be computed: " + std::string(err.what());
     }

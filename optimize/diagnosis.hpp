@@ -17,13 +17,13 @@ namespace caliber {
 /// (the framework's Fig. 6 case).
 struct LaunchWindLimit {
   enum class Kind {
-    found,          ///< wind is the limit
-    none,           ///< the margin is below the minimum even without wind: the limit is 0
-    beyond_range,   ///< the margin holds to 30 deg (the end of the check): wind is a lower bound
+    found,         ///< wind is the limit
+    none,          ///< the margin is below the minimum even without wind: the limit is 0
+    beyond_range,  ///< the margin holds to 30 deg (the end of the check): wind is a lower bound
   };
   Kind kind = Kind::found;
-  double wind = 0.0;   ///< [m/s]
-  double alpha = 0.0;  ///< [rad] the angle of attack at the limit
+  double wind = 0.0;             ///< [m/s]
+  double alpha = 0.0;            ///< [rad] the angle of attack at the limit
   double margin_required = 0.0;  ///< [cal]
 };
 LaunchWindLimit launch_wind_limit(const DesignProblem& problem, const DesignEvaluation& e);
@@ -33,16 +33,16 @@ LaunchWindLimit launch_wind_limit(const DesignProblem& problem, const DesignEval
 /// pressure's shift with Mach between them; the wind case adds its angle-of-attack term at rail
 /// exit.
 struct MarginBudget {
-  double band_min = 0.0;  ///< [cal] requirement
+  double band_min = 0.0;                                       ///< [cal] requirement
   double band_max = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no upper limit
-  double spread = 0.0;      ///< SM_max - SM_min over the ascent
-  double cg_part = 0.0;     ///< (x_cg(at min) - x_cg(at max)) / d
-  double mach_part = 0.0;   ///< (x_cp(at max) - x_cp(at min)) / d
-  double cg_travel = 0.0;   ///< (x_cg loaded - x_cg empty) / d over the whole burn
-  double cg_travel_length = 0.0;  ///< [m] the same in metres
-  double design_wind = 0.0;       ///< [m/s] optimization.design_wind
+  double spread = 0.0;                                         ///< SM_max - SM_min over the ascent
+  double cg_part = 0.0;            ///< (x_cg(at min) - x_cg(at max)) / d
+  double mach_part = 0.0;          ///< (x_cp(at max) - x_cp(at min)) / d
+  double cg_travel = 0.0;          ///< (x_cg loaded - x_cg empty) / d over the whole burn
+  double cg_travel_length = 0.0;   ///< [m] the same in metres
+  double design_wind = 0.0;        ///< [m/s] optimization.design_wind
   double alpha_design_wind = 0.0;  ///< [rad]
-  double wind_part = 0.0;  ///< SM(rail exit, alpha 0) - SM(rail exit, design wind's alpha)
+  double wind_part = 0.0;          ///< SM(rail exit, alpha 0) - SM(rail exit, design wind's alpha)
   LaunchWindLimit launch_wind;
 };
 MarginBudget margin_budget(const DesignProblem& problem, const DesignEvaluation& e);
@@ -66,7 +66,7 @@ FinWindow fin_window(const DesignProblem& problem, const DesignPoint& at);
 
 /// The nearest feasible relaxation of one requirement alone (the others held).
 struct Relaxation {
-  std::string what;  ///< "upper limit of the static margin", "CG travel", "launch wind", ...
+  std::string what;         ///< "upper limit of the static margin", "CG travel", "launch wind", ...
   std::string requirement;  ///< the requirement's text as configured
   double current = 0.0;     ///< the configured limit (for the CG travel: the design's travel)
   double needed = 0.0;      ///< the limit that relaxation needs

@@ -156,8 +156,8 @@ SolverResult run_nlopt(const DesignProblem& p, nlopt_algorithm algorithm,
   if (ctx.error) std::rethrow_exception(ctx.error);
   SolverResult out;
   out.z = x;
-  out.status = (algorithm == NLOPT_LN_BOBYQA ? "BOBYQA on the bounds-only problem: " : "") +
-               nlopt_status(r);
+  out.status =
+      (algorithm == NLOPT_LN_BOBYQA ? "BOBYQA on the bounds-only problem: " : "") + nlopt_status(r);
   out.solver_converged = r > 0;
   out.iterations = ctx.cache.calls;
   return out;

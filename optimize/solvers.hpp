@@ -36,8 +36,8 @@ double worst_violation(const DesignProblem& problem, const std::vector<double>& 
 
 /// The design the requirements lead to.
 struct DesignSolution {
-  SolverResult result;    ///< the optimum, or the least-violation design (phase two)
-  bool feasible = false;  ///< every requirement met by result.point (the apogee in its band)
+  SolverResult result;           ///< the optimum, or the least-violation design (phase two)
+  bool feasible = false;         ///< every requirement met by result.point (the apogee in its band)
   bool least_violation = false;  ///< no design met them: phases one and two were solved
   /// Phase one's scaled violation of each requirement (design_requirements order; 0 = met;
   /// the apogee's miss of its target) and their sum of squares.

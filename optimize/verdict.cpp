@@ -85,17 +85,17 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
   // The wind case at the design wind: always reported, required only as min_launch_wind.
   const LaunchWindLimit lw = launch_wind_limit(p, two);
   const double design_wind = p.config().optimization.design_wind;
-  VerdictCheck wind{s2,
-                    "launch-wind limit (margin at rail exit >= " +
-                        fixed(lw.margin_required, 3) + " cal)",
-                    lw.wind,
-                    design_wind,
-                    "m/s",
-                    lw.wind >= design_wind,
-                    false,
-                    "design wind " + fixed(design_wind, 1) + " m/s: margin at rail exit " +
-                        fixed(two.sm_design_wind, 3) + " cal at alpha " +
-                        fixed(rad_to_deg(two.alpha_design_wind), 1) + " deg"};
+  VerdictCheck wind{
+      s2,
+      "launch-wind limit (margin at rail exit >= " + fixed(lw.margin_required, 3) + " cal)",
+      lw.wind,
+      design_wind,
+      "m/s",
+      lw.wind >= design_wind,
+      false,
+      "design wind " + fixed(design_wind, 1) + " m/s: margin at rail exit " +
+          fixed(two.sm_design_wind, 3) + " cal at alpha " +
+          fixed(rad_to_deg(two.alpha_design_wind), 1) + " deg"};
   if (lw.kind == LaunchWindLimit::Kind::beyond_range) wind.where += "; the limit is beyond 30 deg";
   v.checks.push_back(wind);
   // The 6DOF check of the same design.
@@ -137,13 +137,13 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
       }
       // The wind the 6DOF flew: a requirement when it is within the required launch wind.
       const bool required = r.min_launch_wind && six->crosswind <= *r.min_launch_wind + 1e-9;
-      v.checks.push_back(
-          {s6, "static margin at rail exit in the flown wind >= " + fixed(r.launch_wind_margin, 3) +
-                   " cal",
-           f.static_margin_rail_exit, r.launch_wind_margin, "cal",
-           f.static_margin_rail_exit >= r.launch_wind_margin - 1e-6, required,
-           "cross wind " + fixed(six->crosswind, 1) + " m/s, alpha " +
-               fixed(rad_to_deg(f.rail_exit_alpha), 1) + " deg"});
+      v.checks.push_back({s6,
+                          "static margin at rail exit in the flown wind >= " +
+                              fixed(r.launch_wind_margin, 3) + " cal",
+                          f.static_margin_rail_exit, r.launch_wind_margin, "cal",
+                          f.static_margin_rail_exit >= r.launch_wind_margin - 1e-6, required,
+                          "cross wind " + fixed(six->crosswind, 1) + " m/s, alpha " +
+                              fixed(rad_to_deg(f.rail_exit_alpha), 1) + " deg"});
       if (six->result.max_mach_beyond_tables > 0.0 || six->result.table_range_evaluations > 0) {
         v.checks.push_back({s6, "stays within its aerodynamic tables", NAN, NAN, "", false, false,
                             std::to_string(six->result.table_range_evaluations) +
@@ -154,19 +154,21 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
   if (mc) {
     v.monte_carlo_checked = true;
     const double pr = mc->samples > 0 ? static_cast<double>(mc->met) / mc->samples : 0.0;
-    v.checks.push_back({smc, "probability of meeting every requirement >= " +
-                                 fixed(100 * r.min_probability, 1) + " %",
-                        100 * pr, 100 * r.min_probability, "%", pr >= r.min_probability, true,
-                        "of " + std::to_string(mc->samples) + " samples (95 % interval " +
-                            fixed(100 * mc->low, 2) + " to " + fixed(100 * mc->high, 2) + " %)"});
+    v.checks.push_back(
+        {smc,
+         "probability of meeting every requirement >= " + fixed(100 * r.min_probability, 1) + " %",
+         100 * pr, 100 * r.min_probability, "%", pr >= r.min_probability, true,
+         "of " + std::to_string(mc->samples) + " samples (95 % interval " +
+             fixed(100 * mc->low, 2) + " to " + fixed(100 * mc->high, 2) + " %)"});
   }
   bool all = true;
   for (const VerdictCheck& c : v.checks) all &= !c.counted || c.pass;
   v.meets_every_requirement = all && v.six_dof_checked;
   const std::vector<std::string> failed = v.failures();
   if (v.meets_every_requirement) {
-    v.summary = "The design meets every requirement in the 2DOF optimum and its 6DOF check" +
-                std::string(mc ? ", and in the Monte Carlo check." : " (no Monte Carlo check was run).");
+    v.summary =
+        "The design meets every requirement in the 2DOF optimum and its 6DOF check" +
+        std::string(mc ? ", and in the Monte Carlo check." : " (no Monte Carlo check was run).");
   } else if (failed.empty()) {
     v.summary = "The 2DOF optimum meets every requirement; it has not been checked in 6DOF.";
   } else {

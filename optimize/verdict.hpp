@@ -27,7 +27,7 @@ struct VerdictCheck {
 /// What the Monte Carlo check contributes: samples flown and how many met every requirement.
 struct MonteCarloOutcome {
   long samples = 0;
-  long met = 0;  ///< failed samples count as not met
+  long met = 0;                  ///< failed samples count as not met
   double low = 0.0, high = 0.0;  ///< 95 % Wilson interval of the probability
 };
 
@@ -40,7 +40,7 @@ AscentMargins six_dof_margins(const RigidBodyVehicle& vehicle,
 
 struct Verdict {
   std::vector<VerdictCheck> checks;
-  bool six_dof_checked = false;   ///< a 6DOF flight of the design was flown (or failed)
+  bool six_dof_checked = false;  ///< a 6DOF flight of the design was flown (or failed)
   bool monte_carlo_checked = false;
   /// Every counted check passes, the 6DOF was flown and, when one was requested, the Monte
   /// Carlo too.

@@ -26,7 +26,7 @@ struct PointMassVehicle {
       MassModel::linear({{1.0, 0.0, Eigen::Vector3d::Ones()}, {1.0, 0.0, Eigen::Vector3d::Ones()}});
   double reference_area = 0.0;  ///< [m^2]
   DragCurve drag = DragCurve::constant(0.0);
-  LaunchConditions launch;      ///< air, gravity, rail
+  LaunchConditions launch;  ///< air, gravity, rail
   /// Centre of pressure over alpha and Mach for the margin at rail exit at the cross wind's
   /// angle of attack (the wind case); empty: no such output.
   StaticMarginModel stability;

@@ -329,8 +329,9 @@ MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
 std::string design_verdict(const DesignJob& job) {
   std::string text = job.verdict.summary;
   if (!job.feasible) {
-    text += " No design within the bounds meets every requirement: the report shows the design "
-            "that violates them least, and what would make one feasible.";
+    text +=
+        " No design within the bounds meets every requirement: the report shows the design "
+        "that violates them least, and what would make one feasible.";
   }
   for (const std::string& line : job.verdict.failures()) text += "\n  FAIL " + line;
   return text;
@@ -344,9 +345,8 @@ std::string design_checks_table(const Verdict& verdict) {
     std::string stage = k.stage, name = k.requirement;
     stage.resize(std::max<std::size_t>(stage.size(), 14), ' ');
     name.resize(std::max<std::size_t>(name.size(), 50), ' ');
-    checks << stage << " " << name << fixed("%10.3f", k.value) << fixed("%10.3f", k.limit)
-           << "  " << (k.pass ? "pass  " : "FAIL  ") << (k.counted ? "" : "(info) ") << k.where
-           << "\n";
+    checks << stage << " " << name << fixed("%10.3f", k.value) << fixed("%10.3f", k.limit) << "  "
+           << (k.pass ? "pass  " : "FAIL  ") << (k.counted ? "" : "(info) ") << k.where << "\n";
   }
   return checks.str();
 }

@@ -21,7 +21,7 @@ struct DesignJobResult {
 /// What the main job's stages found: each stage's printed text (its files are written in its
 /// own folder), the design, its flights and the time each stage took.
 struct DesignJob {
-  std::string name;  ///< the design's name
+  std::string name;       ///< the design's name
   bool feasible = false;  ///< the 2DOF optimum meets every requirement as asked
   /// The 2DOF optimum, the 6DOF check of the same design and the Monte Carlo, together.
   Verdict verdict;

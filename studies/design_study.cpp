@@ -79,11 +79,11 @@ std::string requirement_map_csv(const DeriveStudy& s) {
   for (std::size_t i = 0; i < map.impulses.size(); ++i) {
     for (std::size_t j = 0; j < map.masses.size(); ++j) {
       const MapPoint& p = map.grid[i * map.masses.size() + j];
-      csv.numbers({p.impulse, p.empty_mass, p.apogee, p.max_mach, p.rail_exit_speed,
-                   p.margin_min, p.margin_max, p.fins.lower, p.fins.upper});
+      csv.numbers({p.impulse, p.empty_mass, p.apogee, p.max_mach, p.rail_exit_speed, p.margin_min,
+                   p.margin_max, p.fins.lower, p.fins.upper});
       csv.text(p.fins.note);
-      csv.numbers({p.resized_fin_size, p.resized_margin_min, p.resized_margin_max,
-                   p.resized_apogee});
+      csv.numbers(
+          {p.resized_fin_size, p.resized_margin_min, p.resized_margin_max, p.resized_apogee});
       if (p.error.empty()) {
         csv.text("ok");
       } else {
@@ -199,8 +199,8 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
   std::ostringstream out;
   out << "caliber optimize: " << s.design_name << ", objective "
       << objectives[static_cast<int>(o.objective)] << ", " << sol.solver
-      << "\n  solver status: " << sol.status << "; " << s.solution.evaluations
-      << " 2DOF flights, " << f("%.3f", s.solution.seconds) << " s\n";
+      << "\n  solver status: " << sol.status << "; " << s.solution.evaluations << " 2DOF flights, "
+      << f("%.3f", s.solution.seconds) << " s\n";
   out << "  free variables:";
   for (const auto& n : s.free_names) out << " " << n;
   out << "\n\ndesign\n"
@@ -241,8 +241,7 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << (lw.kind == LaunchWindLimit::Kind::none
               ? std::string("none, the margin is below it without wind")
               : (lw.kind == LaunchWindLimit::Kind::beyond_range ? "above " : "") +
-                    f("%.2f", lw.wind) + " m/s (alpha " + f("%.1f", rad_to_deg(lw.alpha)) +
-                    " deg)")
+                    f("%.2f", lw.wind) + " m/s (alpha " + f("%.1f", rad_to_deg(lw.alpha)) + " deg)")
       << (s.requirements.min_launch_wind
               ? ", required " + f("%.2f", *s.requirements.min_launch_wind) + " m/s"
               : std::string(", not required (requirements.min_launch_wind)"))
@@ -259,9 +258,10 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
   for (const Requirement& q : s.checks) {
     const double v = q.value(s.two);
     const bool ok = q.met(v);
-    const double margin = q.sense == Requirement::Sense::target
-                              ? q.scale - std::abs(v - q.limit)
-                              : (q.sense == Requirement::Sense::at_least ? v - q.limit : q.limit - v);
+    const double margin =
+        q.sense == Requirement::Sense::target
+            ? q.scale - std::abs(v - q.limit)
+            : (q.sense == Requirement::Sense::at_least ? v - q.limit : q.limit - v);
     const bool active =
         q.sense != Requirement::Sense::target && std::abs(margin) <= 1e-3 * std::max(1.0, q.scale);
     out << "  " << pad(q.text(), 52) << f("%12.3f", v) << " " << pad(q.unit, 5) << " margin "
@@ -278,8 +278,7 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
   } else {
     out << "\nresult: INFEASIBLE - no design within the bounds meets every requirement; shown is "
            "the least-violation design (phase one: smallest sum of squared violations, "
-        << f("%.4g", s.solution.violation)
-        << "; phase two: the objective among those designs)\n"
+        << f("%.4g", s.solution.violation) << "; phase two: the objective among those designs)\n"
         << "what would make it feasible, one requirement at a time:\n";
     for (const Relaxation& r : s.diagnosis.relaxations) out << "  " << r.text << "\n";
   }

@@ -59,15 +59,15 @@ std::string run_derive_study(const Config& config, int impulse_points, int mass_
 struct OptimizeStudy {
   std::string design_name;
   OptimizationConfig optimization;
-  RequirementsConfig requirements;      ///< as asked
-  std::vector<Requirement> checks;      ///< design_requirements as asked
-  DesignSolution solution;              ///< the optimum, or the least-violation design
+  RequirementsConfig requirements;  ///< as asked
+  std::vector<Requirement> checks;  ///< design_requirements as asked
+  DesignSolution solution;          ///< the optimum, or the least-violation design
   std::vector<std::string> free_names;
   /// The design in the problem the last pass solved (the 6DOF-corrected target and band).
   DesignEvaluation evaluation;
-  DesignEvaluation two;  ///< the same design against the requirements as asked
-  Config design;         ///< the design as a complete configuration (requirements as asked)
-  Diagnosis diagnosis;   ///< margin budget, fin window, launch wind; relaxations if infeasible
+  DesignEvaluation two;   ///< the same design against the requirements as asked
+  Config design;          ///< the design as a complete configuration (requirements as asked)
+  Diagnosis diagnosis;    ///< margin budget, fin window, launch wind; relaxations if infeasible
   bool feasible = false;  ///< the 2DOF design meets every requirement as asked
   std::vector<std::string> at_bounds;  ///< "impulse at its lower bound", ...
   bool verify = false;

@@ -55,9 +55,8 @@ TEST_CASE("The 2DOF keeps the linear margin over the ascent, rail exit to apogee
   const double d = c.rocket.diameter;
   // By hand at burnout: the empty CG (all propellant burned) and the Mach of the burnout speed
   // at the burnout altitude; the model evaluated directly, not through the curve (1e-5 cal).
-  const double a_bo = Atmosphere(c.site.temperature_offset)
-                          .at(c.site.altitude + r.burnout_altitude)
-                          .speed_of_sound;
+  const double a_bo =
+      Atmosphere(c.site.temperature_offset).at(c.site.altitude + r.burnout_altitude).speed_of_sound;
   CHECK(m.burnout.mach == Approx(r.burnout_speed / a_bo).epsilon(1e-12));
   CHECK(m.burnout.x_cg == Approx(mass.empty().cg).epsilon(1e-12));
   CHECK(m.burnout.margin ==
@@ -79,8 +78,7 @@ TEST_CASE("The 2DOF keeps the linear margin over the ascent, rail exit to apogee
   int rows = 0;
   for (const TrajectorySample& s : out.trajectory) {
     if (s.on_rail) continue;
-    const double sm =
-        (aero.x_cp(0.0, s.mach) - mass.at(c.motor.burned_fraction(s.time)).cg) / d;
+    const double sm = (aero.x_cp(0.0, s.mach) - mass.at(c.motor.burned_fraction(s.time)).cg) / d;
     CHECK(sm >= m.min.margin - 1e-5);
     CHECK(sm <= m.max.margin + 1e-5);
     ++rows;

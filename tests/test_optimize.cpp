@@ -28,7 +28,8 @@ using Catch::Contains;
 
 namespace {
 
-const std::string kSecond = std::string(CALIBER_SOURCE_DIR) + "/tests/data/design/second_rocket.yaml";
+const std::string kSecond =
+    std::string(CALIBER_SOURCE_DIR) + "/tests/data/design/second_rocket.yaml";
 
 // The example with a launch-wind requirement of 5 m/s, the framework's wind: no design meets
 // it with the 1-2 cal band (the wind's 12 deg at rail exit costs ~0.9 cal).
@@ -36,8 +37,8 @@ Config windy_example() { return load_example_config({{"requirements.min_launch_w
 
 // The second rocket with a band Launch Canada's 2.16 to 3 cal and a 6 m/s launch wind.
 Config windy_second() {
-  return load_config_file(kSecond, {{"requirements.static_margin_max", "3"},
-                                    {"requirements.min_launch_wind", "6"}});
+  return load_config_file(
+      kSecond, {{"requirements.static_margin_max", "3"}, {"requirements.min_launch_wind", "6"}});
 }
 
 // Agreement of two designs in the problem's scaled variables (each variable's range = 1).
@@ -96,8 +97,7 @@ TEST_CASE("The design variables move the fins' mass and the propellant's CG", "[
     if (part.role == MassRole::fins) x_fin_b = part.cg;
   const double x_s = mx_s / m_s;  // the structure's CG (scaling keeps it)
   const double dm = eb.fin_mass - ea.fin_mass;
-  const double expected =
-      (eb.fin_mass * x_fin_b - ea.fin_mass * x_fin_a - dm * x_s) / 21.9;
+  const double expected = (eb.fin_mass * x_fin_b - ea.fin_mass * x_fin_a - dm * x_s) / 21.9;
   CHECK(eb.cg_empty - ea.cg_empty == Approx(expected).epsilon(1e-9));
   CHECK(eb.cg_empty - ea.cg_empty > 0.003);  // aft by ~4 mm: 0.03 cal a fin mass would miss
   // Propellant: the grain grows forward with the impulse, I / (Isp g0), from its aft face 33 mm
@@ -119,9 +119,9 @@ TEST_CASE("The design variables move the fins' mass and the propellant's CG", "[
   const MassModelParameters m = p.design_config(big).mass_parameters();
   CHECK(m.motor.case_mass == Approx(0.6116 / (1 - 0.6116) * mp).epsilon(1e-12));
   // ... and the structure gives up what the case and fins took (empty mass held at E).
-  CHECK(e.structure_slack == Approx(E - 4.5 - 1.21 - 1.0 - m.motor.case_mass -
-                                    3 * 1.5 * 0.125 * 0.125 * 0.005 * 1850)
-                                 .epsilon(1e-9));
+  CHECK(e.structure_slack ==
+        Approx(E - 4.5 - 1.21 - 1.0 - m.motor.case_mass - 3 * 1.5 * 0.125 * 0.125 * 0.005 * 1850)
+            .epsilon(1e-9));
   CHECK(e.structure_slack > 0.0);
 }
 
@@ -232,8 +232,8 @@ TEST_CASE("Among the least-violation designs the objective chooses", "[optimize]
   // lightest rocket; the fins do not change that (constant C_D, empty mass fixed), so phase
   // two's objective (smallest impulse, ties to the smallest fins) takes the smallest fins that
   // meet the margin band there, the fin window's lower edge.
-  const Config c = load_example_config({{"optimization.impulse.max", "6000"},
-                                        {"optimization.empty_mass.min", "21"}});
+  const Config c = load_example_config(
+      {{"optimization.impulse.max", "6000"}, {"optimization.empty_mass.min", "21"}});
   const DesignProblem p(c);
   const FinWindow w = fin_window(p, {6000.0, 21.0, 0.125, 1.0});
   REQUIRE_FALSE(w.empty);
@@ -363,9 +363,8 @@ TEST_CASE("The verdict names each failed check and where it fails", "[optimize]"
   const Config w = windy_example();
   const DesignSolution s = solve_requirements(w, SolverKind::slsqp);
   const DesignProblem pw(w);
-  const Verdict bad =
-      make_verdict(pw, pw.evaluate(s.result.point), check_with_6dof(pw.design_config(s.result.point)),
-                   std::nullopt);
+  const Verdict bad = make_verdict(pw, pw.evaluate(s.result.point),
+                                   check_with_6dof(pw.design_config(s.result.point)), std::nullopt);
   CHECK_FALSE(bad.meets_every_requirement);
   bool margin = false, wind = false;
   for (const std::string& f : bad.failures()) {

@@ -66,7 +66,8 @@ TEST_CASE("Rule presets set the margin band and the launch limits", "[requiremen
   CHECK(l.launch_wind_margin == l.static_margin_min);
   // A short fat rocket takes the 1.5 calibers.
   const RequirementsConfig shortened =
-      load_example_config({{"requirements.preset", "launch-canada"}, {"rocket.length", "1.6"},
+      load_example_config({{"requirements.preset", "launch-canada"},
+                           {"rocket.length", "1.6"},
                            {"rocket.diameter", "0.15"}})
           .requirements;
   CHECK(shortened.static_margin_min == 1.5);
@@ -105,8 +106,8 @@ TEST_CASE("Requirement errors name the key and what was expected", "[requirement
              Contains("requirements.min_probability"));
   // The limits that moved from optimization to requirements are named where they now live,
   // with the line of the file that still has them.
-  const std::string moved = error_of(
-      {}, example_with("  design_wind: 5 m/s", "  design_wind: 5 m/s\n  max_mach: 0.7"));
+  const std::string moved =
+      error_of({}, example_with("  design_wind: 5 m/s", "  design_wind: 5 m/s\n  max_mach: 0.7"));
   CHECK_THAT(moved, Contains("rocket.yaml:") && Contains("optimization.max_mach") &&
                         Contains("write it as requirements.max_mach"));
   CHECK_THAT(error_of({{"optimization.min_rail_exit_speed", "20"}}),

@@ -414,9 +414,8 @@ class Resolver {
     }
     if (std::isnan(r.launch_wind_margin)) r.launch_wind_margin = r.static_margin_min;
     if (r.static_margin_max && !(*r.static_margin_max > r.static_margin_min)) {
-      bad("requirements.static_margin_max",
-          "must be greater than static_margin_min (" + format_number(r.static_margin_min) +
-              " cal)");
+      bad("requirements.static_margin_max", "must be greater than static_margin_min (" +
+                                                format_number(r.static_margin_min) + " cal)");
     }
   }
 

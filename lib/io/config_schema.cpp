@@ -462,7 +462,8 @@ void describe_requirements(ConfigVisitor& v, RequirementsConfig& r) {
                        "smallest margin at rail exit at the launch wind's angle of attack "
                        "[calibers]: defines the launch-wind limit",
                        Quantity::dimensionless, "", closed(0.0, 20.0)},
-                      r.launch_wind_margin, "1.5 for spaceport-america-cup, else static_margin_min");
+                      r.launch_wind_margin,
+                      "1.5 for spaceport-america-cup, else static_margin_min");
   v.optional_quantity({"min_launch_wind",
                        "the launch-wind limit must reach this cross wind (absent: the limit is "
                        "reported, not required)",
@@ -482,7 +483,9 @@ void describe_requirements(ConfigVisitor& v, RequirementsConfig& r) {
       r.max_acceleration);
   v.quantity({"min_probability",
               "probability of meeting every requirement the Monte Carlo check must show",
-              Quantity::dimensionless, "", {0.0, 1.0, true, false}},
+              Quantity::dimensionless,
+              "",
+              {0.0, 1.0, true, false}},
              r.min_probability, 0.9);
   v.quantity({"payload_mass", "carried payload (part of the empty mass)", Quantity::mass, "kg",
               non_negative(1e5)},
