@@ -11,6 +11,7 @@
 #include "lib/io/config.hpp"
 #include "lib/mass/mass_properties.hpp"
 #include "lib/propulsion/motor.hpp"
+#include "sim/ascent_margin.hpp"
 #include "sim/descent.hpp"
 #include "sim/flight_driver.hpp"
 #include "sim/flight_result.hpp"
@@ -28,19 +29,30 @@ struct PointMassVehicle {
       MassModel::linear({{1.0, 0.0, Eigen::Vector3d::Ones()}, {1.0, 0.0, Eigen::Vector3d::Ones()}});
   double reference_area = 0.0;  ///< [m^2]
   DragCurve drag = DragCurve::constant(0.0);
-  LaunchConditions launch;      ///< air, gravity, rail
-  StaticMarginModel stability;  ///< empty: no static-margin outputs
-  double crosswind = 0.0;       ///< [m/s] wind across the rail, for the rail-exit angle of attack
+  LaunchConditions launch;  ///< air, gravity, rail
+  /// Centre of pressure over alpha and Mach for the margin at rail exit at the cross wind's
+  /// angle of attack (the wind case); empty: no such output.
+  StaticMarginModel stability;
+  double crosswind = 0.0;  ///< [m/s] wind across the rail, for the rail-exit angle of attack
+  /// The linear margin over the ascent (sim/ascent_margin.hpp); empty: no margin outputs.
+  MarginModel margins;
   /// The wind of the descent (the ascent feels only `crosswind`); null: calm.
   std::shared_ptr<const WindModel> wind;
   /// Parachutes and body drag of the descent (Flight2DOptions::to_landing); null: none.
   std::shared_ptr<const RecoverySystem> recovery;
 
   static PointMassVehicle from_config(const Config& config);
-  /// The same with an aerodynamic model already built; without stability, no static-margin
-  /// outputs (the optimizer computes the margins it needs itself).
+  /// The same with an aerodynamic model already built. The margin over the ascent is always
+  /// kept, its centre of pressure tabulated to `margin_max_mach` (beyond: the end slope);
+  /// without stability there is no wind-case margin at rail exit (the optimizer computes it
+  /// once per design from the model itself).
   static PointMassVehicle from_config(const Config& config, const SemiEmpiricalAero& aero,
-                                      bool with_stability);
+                                      bool with_stability,
+                                      double margin_max_mach = SemiEmpiricalAero::kMaxMach);
+  /// The same with the mass model already built (the optimizer's, from its own parameters).
+  static PointMassVehicle from_config(const Config& config, const SemiEmpiricalAero& aero,
+                                      const MassModel& mass, bool with_stability,
+                                      double margin_max_mach);
 };
 
 /// Options of one 2DOF flight.
@@ -61,6 +73,9 @@ struct Flight2DOutput {
   double above_atmosphere_data = 0.0;
   std::optional<DescentResult> descent;      ///< with Flight2DOptions::to_landing
   std::vector<DescentSample> descent_track;  ///< with to_landing and record_trajectory
+  /// The linear margin over the ascent with where its extremes are (also in
+  /// result.static_margin_min/_max/_burnout); invalid without a margin model.
+  AscentMargins margins;
 };
 
 /// [m/s] the wind across the rail at the rail's top [m above the site]: what the point mass's

@@ -278,7 +278,7 @@ FinSizingResult compute_fin_sizing(const ConfigSource& source,
   FinSizingResult r;
   r.design = c.name;
   r.lower = c.requirements.static_margin_min;
-  r.upper = c.requirements.static_margin_max;
+  r.upper = c.requirements.static_margin_max.value_or(INFINITY);  // none: no upper limit
   r.margin_loaded_03 = aero.static_margin(0, 0.3, c.mass_model().loaded().cg);
   r.margin_empty_03 = aero.static_margin(0, 0.3, c.mass_model().empty().cg);
   r.margin_empty_08 = aero.static_margin(0, 0.8, c.mass_model().empty().cg);

@@ -1,5 +1,6 @@
 #include "studies/design_report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -351,10 +352,28 @@ MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
 }
 
 std::string design_verdict(const DesignJob& job) {
-  return job.feasible
-             ? "The design meets every requirement in the nominal 2DOF and 6DOF checks."
-             : "No design within the bounds meets every requirement: the report shows the design "
-               "that violates them least, and by how much.";
+  std::string text = job.verdict.summary;
+  if (!job.feasible) {
+    text +=
+        " No design within the bounds meets every requirement: the report shows the design "
+        "that violates them least, and what would make one feasible.";
+  }
+  for (const std::string& line : job.verdict.failures()) text += "\n  FAIL " + line;
+  return text;
+}
+
+std::string design_checks_table(const Verdict& verdict) {
+  std::ostringstream checks;
+  checks << "stage          check                                              value     "
+            "  limit  result  where\n";
+  for (const VerdictCheck& k : verdict.checks) {
+    std::string stage = k.stage, name = k.requirement;
+    stage.resize(std::max<std::size_t>(stage.size(), 14), ' ');
+    name.resize(std::max<std::size_t>(name.size(), 50), ' ');
+    checks << stage << " " << name << fixed("%10.3f", k.value) << fixed("%10.3f", k.limit) << "  "
+           << (k.pass ? "pass  " : "FAIL  ") << (k.counted ? "" : "(info) ") << k.where << "\n";
+  }
+  return checks.str();
 }
 
 std::string design_timing_text(const DesignJob& job) {
@@ -372,7 +391,12 @@ std::string design_timing_text(const DesignJob& job) {
 
 void write_design_report(const DesignJob& job, const fs::path& dir) {
   Report report(dir);
-  report.paragraph(design_verdict(job));
+  report.paragraph(job.verdict.summary +
+                   (job.feasible ? std::string()
+                                 : " No design within the bounds meets every requirement: the "
+                                   "report shows the design that violates them least, and what "
+                                   "would make one feasible."));
+  report.preformatted(design_checks_table(job.verdict));
   report.heading("Design");
   report.svg(rocket_profile_svg(job.design), "profile.svg",
              "side view with the CG (loaded, empty) and the CP at Mach 0.3");
@@ -431,6 +455,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     return run_optimize_study(c, true, true, dir / "optimize");
   });
   job.feasible = optimized.feasible;
+  const OptimizeStudy& opt = optimized.study;
   job.optimize_text = optimized.text;
   job.design = load_config_file((dir / "optimize" / "design.yaml").string());
   write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
@@ -452,11 +477,25 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const MonteCarloConfig study = design_job_study(c, job.design);
   McRunSettings settings;
   settings.threads = threads;
-  job.mc_text = timed("Monte Carlo robustness check",
-                      [&] { return run_monte_carlo(job.design, study, settings, dir / "mc"); });
+  McSummary mc;
+  job.mc_text = timed("Monte Carlo robustness check", [&] {
+    return run_monte_carlo(job.design, study, settings, dir / "mc", {}, &mc);
+  });
+  // The verdict: the 2DOF optimum, the 6DOF check of the same design and the Monte Carlo's
+  // probability of meeting every requirement together (its last row; a failed sample does not).
+  MonteCarloOutcome outcome;
+  outcome.samples = mc.samples;
+  for (const RequirementProbability& p : mc.probabilities) {
+    if (p.name == "all requirements together") {
+      outcome.met = p.met;
+      outcome.low = p.probability.low;
+      outcome.high = p.probability.high;
+    }
+  }
+  job.verdict = make_verdict(DesignProblem(c), opt.two, opt.verification.six, outcome);
   write_design_report(job, dir);
   DesignJobResult result;
-  result.meets_requirements = job.feasible;
+  result.meets_requirements = job.verdict.meets_every_requirement;
   result.text = "caliber design: " + job.name + "\n" + design_verdict(job) + "\n\n" +
                 job.optimize_text + "\n" + design_timing_text(job) + "wrote " +
                 (dir / "report.html").string() + " and " + (dir / "report.md").string() + "\n";

@@ -8,6 +8,7 @@
 
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
+#include "optimize/verdict.hpp"
 #include "sim/flight6d.hpp"
 
 namespace caliber {
@@ -20,8 +21,10 @@ struct DesignJobResult {
 /// What the main job's stages found: each stage's printed text (its files are written in its
 /// own folder), the design, its flights and the time each stage took.
 struct DesignJob {
-  std::string name;  ///< the design's name
-  bool feasible = false;
+  std::string name;       ///< the design's name
+  bool feasible = false;  ///< the 2DOF optimum meets every requirement as asked
+  /// The 2DOF optimum, the 6DOF check of the same design and the Monte Carlo, together.
+  Verdict verdict;
   Config design;  ///< the optimized design
   std::string derive_text, optimize_text, fins_text, mc_text;
   std::string flight_error;  ///< why the 6DOF or 2DOF flight of the design failed (else empty)
@@ -30,8 +33,10 @@ struct DesignJob {
   std::vector<std::pair<std::string, double>> stages;  ///< name, [s]
 };
 
-/// The report's verdict in one sentence.
+/// The report's verdict: one sentence, then each failed check on its own line.
 std::string design_verdict(const DesignJob& job);
+/// Every check of the verdict as a table: stage, requirement, value, limit, result, where.
+std::string design_checks_table(const Verdict& verdict);
 /// The stage timings as a table.
 std::string design_timing_text(const DesignJob& job);
 /// Writes DIR/report.md (images beside it), DIR/report.html (self-contained: images inline)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "lib/core/errors.hpp"
+#include "lib/core/units.hpp"
 #include "lib/io/csv.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
@@ -31,8 +32,7 @@ DeriveStudy compute_derive_study(const Config& c, int ni, int nm) {
   s.burn_time = c.motor.burn_time();
   s.map = derive_requirements(problem, ni, nm);
   for (const MassInterval& iv : s.map.intervals) {
-    const Motor m = problem.design_config({iv.impulse, c.rocket.mass.empty, s.fin_size}).motor;
-    s.impulses.push_back({iv.impulse, m.average_thrust(), m.propellant_mass(), iv});
+    s.impulses.push_back({iv.impulse, iv.thrust, iv.burn_time, iv.propellant_mass, iv});
   }
   return s;
 }
@@ -45,28 +45,45 @@ std::string format_derive_text(const DeriveStudy& s) {
       << (s.constant_thrust ? "constant thrust for " + f("%.2f", s.burn_time) + " s"
                             : "the curve " + s.motor_name + " scaled")
       << " (2DOF)\n"
-      << "  total impulse   thrust      propellant   empty mass keeping the apogee in the band\n"
-      << "  [N s]           [N]         [kg]         [kg]\n";
+      << "  total impulse   thrust      burn time   propellant   empty mass keeping the apogee "
+         "in the band\n"
+      << "  [N s]           [N]         [s]         [kg]         [kg]   (* the bound, not the "
+         "band)\n";
   for (const ImpulseRequirement& q : s.impulses) {
-    out << "  " << f("%-15.0f", q.impulse) << f("%-12.1f", q.thrust) << f("%-13.3f", q.propellant);
-    if (std::isnan(q.interval.mass_min)) {
-      out << "none: " << q.interval.note << "\n";
+    const MassInterval& iv = q.interval;
+    out << "  " << f("%-15.0f", q.impulse) << f("%-12.1f", q.thrust) << f("%-12.3f", q.burn_time)
+        << f("%-13.3f", q.propellant);
+    if (std::isnan(iv.mass_min)) {
+      out << "none: " << iv.note << "\n";
     } else {
-      out << f("%.3f", q.interval.mass_min) << " to " << f("%.3f", q.interval.mass_max) << "\n";
+      out << f("%.3f", iv.mass_min) << (iv.min_clipped ? "*" : "") << " to "
+          << f("%.3f", iv.mass_max) << (iv.max_clipped ? "*" : "") << "\n";
     }
   }
+  // The fin window over the grid (fins re-sized per point).
+  std::size_t windows = 0;
+  for (const MapPoint& p : s.map.grid) windows += p.error.empty() && !p.fins.empty;
+  out << "  fin sizes meeting the margin requirements (requirement_map.csv, fins re-sized per "
+         "point): "
+      << windows << " of " << s.map.grid.size() << " grid points have a window\n";
   return out.str();
 }
 
 std::string requirement_map_csv(const DeriveStudy& s) {
   const RequirementMap& map = s.map;
   CsvWriter csv;
-  csv.header(
-      {"impulse_Ns", "empty_mass_kg", "apogee_m", "max_mach", "rail_exit_speed_mps", "status"});
+  csv.header({"impulse_Ns", "empty_mass_kg", "apogee_m", "max_mach", "rail_exit_speed_mps",
+              "margin_min_cal", "margin_max_cal", "fin_size_min_m", "fin_size_max_m",
+              "fin_window_note", "resized_fin_size_m", "resized_margin_min_cal",
+              "resized_margin_max_cal", "resized_apogee_m", "status"});
   for (std::size_t i = 0; i < map.impulses.size(); ++i) {
     for (std::size_t j = 0; j < map.masses.size(); ++j) {
       const MapPoint& p = map.grid[i * map.masses.size() + j];
-      csv.numbers({p.impulse, p.empty_mass, p.apogee, p.max_mach, p.rail_exit_speed});
+      csv.numbers({p.impulse, p.empty_mass, p.apogee, p.max_mach, p.rail_exit_speed, p.margin_min,
+                   p.margin_max, p.fins.lower, p.fins.upper});
+      csv.text(p.fins.note);
+      csv.numbers(
+          {p.resized_fin_size, p.resized_margin_min, p.resized_margin_max, p.resized_apogee});
       if (p.error.empty()) {
         csv.text("ok");
       } else {
@@ -81,10 +98,13 @@ std::string requirement_map_csv(const DeriveStudy& s) {
 
 std::string mass_intervals_csv(const DeriveStudy& s) {
   CsvWriter csv;
-  csv.header({"impulse_Ns", "thrust_N", "propellant_kg", "empty_mass_min_kg", "empty_mass_max_kg",
-              "note"});
+  csv.header({"impulse_Ns", "thrust_N", "burn_time_s", "propellant_kg", "empty_mass_min_kg",
+              "empty_mass_max_kg", "min_is_bound", "max_is_bound", "note"});
   for (const ImpulseRequirement& q : s.impulses) {
-    csv.numbers({q.impulse, q.thrust, q.propellant, q.interval.mass_min, q.interval.mass_max})
+    csv.numbers({q.impulse, q.thrust, q.burn_time, q.propellant, q.interval.mass_min,
+                 q.interval.mass_max})
+        .integer(q.interval.min_clipped ? 1 : 0)
+        .integer(q.interval.max_clipped ? 1 : 0)
         .text(q.interval.note)
         .end_row();
   }
@@ -132,95 +152,46 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
 
 OptimizeStudy compute_optimize_study(const Config& c, bool verify) {
   const OptimizationConfig& o = c.optimization;
-  const RequirementsConfig& r = c.requirements;
   OptimizeStudy s;
   s.design_name = c.name;
   s.optimization = o;
-  s.requirements = r;
+  s.requirements = c.requirements;
   s.verify = verify;
-  Config base = c;
-  // Feasibility first: a solver that cannot meet the constraints returns an arbitrary point, so
-  // an infeasible problem is re-solved for the robust centre, the design that violates the
-  // requirements least (every margin normalised), and that design is reported.
-  SolverResult sol = solve_design(DesignProblem(c), o.solver);
-  {
-    const DesignProblem first(c);
-    std::vector<double> cv;
-    first.fitness(sol.z, cv);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < cv.size(); ++i) {
-      worst = std::max(worst, first.constraints()[i].equality ? std::abs(cv[i]) : cv[i]);
-    }
-    if (worst > 1e-5 && o.objective != Objective::robust) {
-      Config robust = c;
-      robust.optimization.objective = Objective::robust;
-      base = robust;
-      sol = solve_design(DesignProblem(robust), o.solver);
-      s.least_violation = true;
-    }
+  Config base = c;  // the problem the last pass solved (target and band corrected by the 6DOF)
+  if (verify) {
+    s.verification = verify_with_6dof(c, o.solver);
+    const VerificationStep& last = s.verification.steps.back();
+    s.solution = last.solution;
+    base.requirements.apogee = last.target_2dof;
+    base.requirements.static_margin_min = last.margin_min_2dof;
+    base.requirements.static_margin_max = last.margin_max_2dof;
+  } else {
+    s.solution = solve_requirements(c, o.solver);
   }
-  if (verify && !s.least_violation) {
-    s.history = verify_with_6dof(c, o.solver);
-    sol = s.history.back().solution;
-    base.requirements.apogee = s.history.back().target_2dof;
-  }
-  const DesignProblem problem(base);
-  s.solution = sol;
+  const DesignPoint& x = s.solution.result.point;
+  const DesignProblem problem(base), asked(c);
+  s.checks = asked.requirements();
   s.free_names = problem.free_names();
-  s.evaluation = problem.evaluate(sol.point);
+  s.evaluation = problem.evaluate(x);
+  s.two = asked.evaluate(x);
   // The design as a complete configuration, requirements as asked (not the corrected target).
-  s.design = problem.design_config(sol.point);
+  s.design = problem.design_config(x);
   s.design.requirements = c.requirements;
-  const DesignEvaluation& e = s.evaluation;
-  const auto check = [](std::string requirement, double value, double limit, std::string unit,
-                        bool upper, double tolerance, bool equality = false) {
-    RequirementCheck k;
-    k.requirement = std::move(requirement);
-    k.value = value;
-    k.limit = limit;
-    k.unit = std::move(unit);
-    k.upper = upper;
-    k.tolerance = tolerance;
-    k.equality = equality;
-    return k;
-  };
-  std::vector<RequirementCheck> checks{
-      check("apogee in the band", e.flight.apogee, r.apogee, "m", false, r.apogee_tolerance, true),
-      check("static margin at rail exit", e.sm_rail_exit, r.static_margin_min, "cal", false, 1e-4),
-      check("static margin over the coast", e.sm_coast_max, r.static_margin_max, "cal", true, 1e-4),
-      check("max Mach", e.flight.max_mach, o.max_mach, "", true, 1e-4)};
-  if (o.min_rail_exit_speed)
-    checks.push_back(check("rail-exit speed", e.flight.rail_exit_speed, *o.min_rail_exit_speed,
-                           "m/s", false, 1e-3));
-  if (o.max_acceleration)
-    checks.push_back(check("max acceleration", e.flight.max_acceleration, *o.max_acceleration,
-                           "m/s^2", true, 1e-3));
+  s.diagnosis = diagnose(c, s.solution, o.solver);
+  if (verify) s.verdict = make_verdict(asked, s.two, s.verification.six, std::nullopt);
   s.feasible = true;
-  for (RequirementCheck& k : checks) {
-    if (k.equality) {
-      k.margin = k.tolerance - std::abs(k.value - k.limit);
-      k.limit_text = f("%.1f", k.limit) + " +- " + f("%.1f", k.tolerance);
-    } else {
-      k.margin = k.upper ? k.limit - k.value : k.value - k.limit;
-      k.limit_text = (k.upper ? "<= " : ">= ") + f("%.3f", k.limit);
-    }
-    k.ok = k.margin >= -1e-6 * std::max(1.0, std::abs(k.limit));
-    k.active = !k.equality && std::abs(k.margin) <= 1e-3 * std::max(1.0, std::abs(k.limit));
-    s.feasible = s.feasible && k.ok;
-  }
-  s.checks = std::move(checks);
-  const std::vector<double> lo = problem.lower(), hi = problem.upper();
-  for (std::size_t k = 0; k < s.free_names.size(); ++k) {
-    if (sol.z[k] <= lo[k] + 1e-6) s.at_bounds.push_back(s.free_names[k] + " at its lower bound");
-    if (sol.z[k] >= hi[k] - 1e-6) s.at_bounds.push_back(s.free_names[k] + " at its upper bound");
+  for (const Requirement& q : s.checks) s.feasible = s.feasible && q.met(q.value(s.two));
+  const std::vector<double> lo = problem.lower(), hi = problem.upper(), z = problem.scaled(x);
+  for (std::size_t k = 0; k < s.free_names.size() && k < z.size(); ++k) {
+    if (z[k] <= lo[k] + 1e-6) s.at_bounds.push_back(s.free_names[k] + " at its lower bound");
+    if (z[k] >= hi[k] - 1e-6) s.at_bounds.push_back(s.free_names[k] + " at its upper bound");
   }
   return s;
 }
 
 std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
   const OptimizationConfig& o = s.optimization;
-  const RequirementsConfig& r = s.requirements;
-  const SolverResult& sol = s.solution;
+  const SolverResult& sol = s.solution.result;
   const DesignEvaluation& e = s.evaluation;
   const FinConfig& fins = s.design.rocket.fins;
   static const char* objectives[] = {"minimum total impulse", "minimum lift-off mass",
@@ -228,8 +199,8 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
   std::ostringstream out;
   out << "caliber optimize: " << s.design_name << ", objective "
       << objectives[static_cast<int>(o.objective)] << ", " << sol.solver
-      << "\n  solver status: " << sol.status << "; " << sol.evaluations << " 2DOF flights, "
-      << f("%.3f", sol.seconds) << " s\n";
+      << "\n  solver status: " << sol.status << "; " << s.solution.evaluations << " 2DOF flights, "
+      << f("%.3f", s.solution.seconds) << " s\n";
   out << "  free variables:";
   for (const auto& n : s.free_names) out << " " << n;
   out << "\n\ndesign\n"
@@ -239,59 +210,96 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << "  propellant mass      " << f("%10.3f", e.propellant_mass) << " kg\n"
       << "  empty mass           " << f("%10.3f", e.point.empty_mass) << " kg\n"
       << "  lift-off mass        " << f("%10.3f", e.liftoff_mass) << " kg\n"
+      << "  CG loaded -> empty   " << f("%10.4f", e.cg_loaded) << " -> " << f("%.4f", e.cg_empty)
+      << " m\n"
       << "  fin size D           " << f("%10.4f", e.point.fin_size) << " m (root "
       << f("%.4f", fins.root_chord) << ", tip " << f("%.4f", fins.tip_chord) << ", span "
       << f("%.4f", fins.span) << ", sweep length " << f("%.4f", fins.sweep_length) << " m, "
-      << fins.count << " fins)\n\n2DOF flight at the design\n"
+      << fins.count << " fins" << (e.fin_mass > 0 ? ", " + f("%.3f", e.fin_mass) + " kg" : "")
+      << ")\n\n2DOF flight at the design\n"
       << "  apogee " << f("%.1f", e.flight.apogee) << " m, max speed "
       << f("%.1f", e.flight.max_speed) << " m/s, max Mach " << f("%.3f", e.flight.max_mach)
       << ", max acceleration " << f("%.1f", e.flight.max_acceleration) << " m/s^2, rail exit "
-      << f("%.2f", e.flight.rail_exit_speed) << " m/s\n  static margin: rail exit "
-      << f("%.3f", e.sm_rail_exit) << " cal (loaded CG, " << f("%.1f", o.design_wind)
-      << " m/s design cross wind), coast maximum (burnout) " << f("%.3f", e.sm_coast_max)
-      << " cal\n\nrequirements\n";
-  std::string violations;
-  for (const RequirementCheck& k : s.checks) {
-    out << "  " << pad(k.requirement, 30) << f("%12.3f", k.value) << " " << pad(k.unit, 5)
-        << " required " << pad(k.limit_text, 16) << " margin " << f("%9.3f", k.margin) << "  "
-        << (k.ok ? "pass" : "FAIL") << (k.active ? ", active" : "") << "\n";
-    if (!k.ok) {
-      violations += "  " + k.requirement + ": " + f("%.3f", k.value) + " " + k.unit + " against " +
-                    k.limit_text + " " + k.unit + ", violated by " + f("%.3f", -k.margin) + " " +
-                    k.unit + "\n";
-    }
+      << f("%.2f", e.flight.rail_exit_speed) << " m/s, thrust-to-weight "
+      << f("%.2f", e.thrust_to_weight) << "\n";
+  // The margin and what it is made of.
+  const MarginBudget& b = s.diagnosis.budget;
+  const LaunchWindLimit& lw = b.launch_wind;
+  out << "  static margin over the ascent (alpha -> 0, Mach flown): "
+      << f("%.3f", e.margins.min.margin) << " to " << f("%.3f", e.margins.max.margin)
+      << " cal\n\nmargin budget [cal]\n"
+      << "  band " << f("%.3f", b.band_min) << " to "
+      << (std::isnan(b.band_max) ? std::string("(none)") : f("%.3f", b.band_max))
+      << "; the ascent spans " << f("%.3f", b.spread) << " = CG travel " << f("%.3f", b.cg_part)
+      << " + Mach shift " << f("%.3f", b.mach_part) << " (whole burn: CG travels "
+      << f("%.3f", b.cg_travel) << " cal, " << f("%.1f", 1e3 * b.cg_travel_length) << " mm)\n"
+      << "  wind case: a " << f("%.1f", b.design_wind) << " m/s cross wind at rail exit (alpha "
+      << f("%.1f", rad_to_deg(b.alpha_design_wind)) << " deg) costs " << f("%.3f", b.wind_part)
+      << " cal: margin " << f("%.3f", e.sm_design_wind) << " cal\n"
+      << "  launch-wind limit (margin at rail exit >= " << f("%.3f", lw.margin_required)
+      << " cal): "
+      << (lw.kind == LaunchWindLimit::Kind::none
+              ? std::string("none, the margin is below it without wind")
+              : (lw.kind == LaunchWindLimit::Kind::beyond_range ? "above " : "") +
+                    f("%.2f", lw.wind) + " m/s (alpha " + f("%.1f", rad_to_deg(lw.alpha)) + " deg)")
+      << (s.requirements.min_launch_wind
+              ? ", required " + f("%.2f", *s.requirements.min_launch_wind) + " m/s"
+              : std::string(", not required (requirements.min_launch_wind)"))
+      << "\n";
+  const FinWindow& w = s.diagnosis.fins;
+  out << "  fin window at this impulse and empty mass: ";
+  if (!w.empty) {
+    out << "D " << f("%.4f", w.lower) << (w.lower_clipped ? " (the bound)" : "") << " to "
+        << f("%.4f", w.upper) << (w.upper_clipped ? " (the bound)" : "") << " m";
+  } else {
+    out << "none";
+  }
+  out << (w.note.empty() ? "" : " (" + w.note + ")") << "\n\nrequirements\n";
+  for (const Requirement& q : s.checks) {
+    const double v = q.value(s.two);
+    const bool ok = q.met(v);
+    const double margin =
+        q.sense == Requirement::Sense::target
+            ? q.scale - std::abs(v - q.limit)
+            : (q.sense == Requirement::Sense::at_least ? v - q.limit : q.limit - v);
+    const bool active =
+        q.sense != Requirement::Sense::target && std::abs(margin) <= 1e-3 * std::max(1.0, q.scale);
+    out << "  " << pad(q.text(), 52) << f("%12.3f", v) << " " << pad(q.unit, 5) << " margin "
+        << f("%9.3f", margin) << "  " << (ok ? "pass" : "FAIL") << (active ? ", active" : "")
+        << "\n";
   }
   if (!s.at_bounds.empty()) {
     out << "  active bounds:";
-    for (const std::string& b : s.at_bounds) out << " " << b << ";";
+    for (const std::string& a : s.at_bounds) out << " " << a << ";";
     out << "\n";
   }
   if (s.feasible) {
     out << "\nresult: FEASIBLE design (" << sol.status << ")\n";
   } else {
-    out << "\nresult: INFEASIBLE - no design within the bounds meets every requirement"
-        << (s.least_violation
-                ? " (" + sol.solver +
-                      " found no feasible point; shown is the robust centre, the design "
-                      "that violates the requirements least)"
-                : "")
-        << "; it violates:\n"
-        << violations;
-    if (s.verify) out << "(no 6DOF verification of an infeasible design)\n";
+    out << "\nresult: INFEASIBLE - no design within the bounds meets every requirement; shown is "
+           "the least-violation design (phase one: smallest sum of squared violations, "
+        << f("%.4g", s.solution.violation) << "; phase two: the objective among those designs)\n"
+        << "what would make it feasible, one requirement at a time:\n";
+    for (const Relaxation& r : s.diagnosis.relaxations) out << "  " << r.text << "\n";
   }
-  if (!s.history.empty()) {
-    out << "\n6DOF verification (2DOF target corrected by the 6DOF's miss until within 5 m)\n"
-        << "  iteration  2DOF target [m]  2DOF apogee [m]  6DOF apogee [m]  miss [m]\n";
-    for (const VerificationStep& v : s.history) {
-      out << "  " << f("%-9.0f", v.iteration) << f("%17.1f", v.target_2dof)
-          << f("%17.1f", v.apogee_2dof) << f("%17.1f", v.apogee_6dof)
-          << f("%10.2f", v.apogee_6dof - r.apogee) << "\n";
+  if (!s.verification.steps.empty()) {
+    out << "\n6DOF verification (2DOF target and band corrected by the 6DOF's differences)\n"
+        << "  iteration  2DOF target [m]  2DOF band [cal]  2DOF apogee [m]  6DOF apogee [m]\n";
+    for (const VerificationStep& v : s.verification.steps) {
+      out << "  " << f("%-9.0f", v.iteration) << f("%17.1f", v.target_2dof) << "  "
+          << f("%6.4f", v.margin_min_2dof) << "-"
+          << (v.margin_max_2dof ? f("%6.4f", *v.margin_max_2dof) : std::string("none  "))
+          << f("%17.1f", v.apogee_2dof) << f("%17.1f", v.apogee_6dof) << "\n";
     }
   }
+  if (s.verdict) {
+    out << "\nverdict (2DOF and 6DOF): " << s.verdict->summary << "\n";
+    for (const std::string& line : s.verdict->failures()) out << "  FAIL " << line << "\n";
+  }
   if (stats) {
-    out << "\nstatistics: " << sol.evaluations << " 2DOF flights, " << sol.iterations
-        << " solver evaluations, " << f("%.1f", sol.seconds * 1e3) << " ms"
-        << (!s.history.empty() ? " (last verification pass)" : "") << "\n";
+    out << "\nstatistics: " << s.solution.evaluations << " 2DOF flights, " << sol.iterations
+        << " solver evaluations, " << f("%.1f", s.solution.seconds * 1e3) << " ms"
+        << (!s.verification.steps.empty() ? " (last verification pass)" : "") << "\n";
   }
   return out.str();
 }
@@ -299,11 +307,14 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
 OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
                                    const std::filesystem::path& dir) {
   make_output_dir(dir);
-  const OptimizeStudy s = compute_optimize_study(c, verify);
-  write_text_file(dir / "design.yaml", resolved_config_yaml(s.design));
+  OptimizeOutcome outcome;
+  outcome.study = compute_optimize_study(c, verify);
+  write_text_file(dir / "design.yaml", resolved_config_yaml(outcome.study.design));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  return {s.feasible, format_optimize_text(s, stats) + "wrote " + (dir / "design.yaml").string() +
-                          " (takes caliber sim and caliber mc)\n"};
+  outcome.feasible = outcome.study.feasible;
+  outcome.text = format_optimize_text(outcome.study, stats) + "wrote " +
+                 (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)\n";
+  return outcome;
 }
 
 }  // namespace caliber

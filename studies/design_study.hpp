@@ -2,13 +2,16 @@
 // The requirement-derivation and optimization commands. Each study is computed into a result
 // struct; the printed text, the CSV files and the gnuplot script are rendered from it.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lib/io/config.hpp"
 #include "optimize/derive.hpp"
 #include "optimize/design_problem.hpp"
+#include "optimize/diagnosis.hpp"
 #include "optimize/solvers.hpp"
+#include "optimize/verdict.hpp"
 
 namespace caliber {
 
@@ -17,11 +20,12 @@ namespace caliber {
 struct ImpulseRequirement {
   double impulse = 0.0;     ///< [N s]
   double thrust = 0.0;      ///< [N] average thrust of the motor of this impulse
+  double burn_time = 0.0;   ///< [s]
   double propellant = 0.0;  ///< [kg]
   MassInterval interval;
 };
 
-/// The requirement map and the empty-mass interval per impulse.
+/// The requirement map, the empty-mass interval per impulse and the fin-size window per point.
 struct DeriveStudy {
   std::string design;
   RequirementsConfig requirements;
@@ -38,9 +42,11 @@ struct DeriveStudy {
 /// time its thrust), so the printed thrust is the thrust that was flown.
 DeriveStudy compute_derive_study(const Config& config, int impulse_points, int mass_points);
 std::string format_derive_text(const DeriveStudy& study);
-/// requirement_map.csv: impulse x empty mass blocks (a blank line between impulses).
+/// requirement_map.csv: impulse x empty mass blocks (a blank line between impulses), with the
+/// margins over the ascent, the fin-size window and the margins with the fins re-sized.
 std::string requirement_map_csv(const DeriveStudy& study);
-/// mass_intervals.csv: per impulse, the motor and the empty-mass interval.
+/// mass_intervals.csv: per impulse, the motor and the empty-mass interval (edges that are the
+/// bound flagged).
 std::string mass_intervals_csv(const DeriveStudy& study);
 std::string derive_gnuplot_script(const DeriveStudy& study);
 
@@ -49,46 +55,38 @@ std::string derive_gnuplot_script(const DeriveStudy& study);
 std::string run_derive_study(const Config& config, int impulse_points, int mass_points,
                              const std::filesystem::path& dir);
 
-/// One requirement checked at the design.
-struct RequirementCheck {
-  std::string requirement;
-  double value = 0.0, limit = 0.0;
-  std::string unit;
-  bool upper = false;      ///< value <= limit
-  double tolerance = 0.0;  ///< the band of an equality; the activity threshold otherwise
-  bool equality = false;   ///< |value - limit| <= tolerance
-  double margin = 0.0;     ///< > 0 inside the requirement, in `unit`
-  bool ok = false;
-  bool active = false;     ///< an inequality at its limit
-  std::string limit_text;  ///< ">= 1.000", "3000.0 +- 100.0"
-};
-
 /// An optimized design and what it does.
 struct OptimizeStudy {
   std::string design_name;
   OptimizationConfig optimization;
   RequirementsConfig requirements;  ///< as asked
-  SolverResult solution;
-  bool least_violation = false;  ///< infeasible: re-solved for the robust centre
+  std::vector<Requirement> checks;  ///< design_requirements as asked
+  DesignSolution solution;          ///< the optimum, or the least-violation design
   std::vector<std::string> free_names;
+  /// The design in the problem the last pass solved (the 6DOF-corrected target and band).
   DesignEvaluation evaluation;
-  Config design;  ///< the design as a complete configuration
-  std::vector<RequirementCheck> checks;
-  bool feasible = false;
+  DesignEvaluation two;   ///< the same design against the requirements as asked
+  Config design;          ///< the design as a complete configuration (requirements as asked)
+  Diagnosis diagnosis;    ///< margin budget, fin window, launch wind; relaxations if infeasible
+  bool feasible = false;  ///< the 2DOF design meets every requirement as asked
   std::vector<std::string> at_bounds;  ///< "impulse at its lower bound", ...
   bool verify = false;
-  std::vector<VerificationStep> history;  ///< the 6DOF verification loop
+  Verification verification;       ///< the 6DOF loop's passes and its last design's check
+  std::optional<Verdict> verdict;  ///< with verification: 2DOF and 6DOF (no Monte Carlo)
 };
 
-/// Optimizes the design; with `verify`, runs the 6DOF verification loop on a feasible design.
+/// Optimizes the design (the least-violation design when nothing is feasible); with `verify`,
+/// runs the 6DOF verification loop and gives the verdict of the 2DOF and 6DOF checks.
 OptimizeStudy compute_optimize_study(const Config& config, bool verify);
-/// The printed report (design, flight, margins, active constraints, feasibility).
+/// The printed report (design, flight, margin budget, requirements, diagnosis, verification).
 std::string format_optimize_text(const OptimizeStudy& study, bool stats);
 
-/// Result of `caliber optimize` for the caller's exit code.
+/// Result of `caliber optimize`: the exit code's feasibility, the printed text, and the study
+/// (the design job's verdict needs its 2DOF evaluation and 6DOF check).
 struct OptimizeOutcome {
   bool feasible = false;
   std::string text;
+  OptimizeStudy study;
 };
 
 /// Optimizes the design, reports it and writes design.yaml and the resolved configuration.

@@ -294,9 +294,9 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
       in_values[j].push_back(s.inputs[j]);
     const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
     const bool mm = s.outputs[kMarginMin] >= req.static_margin_min &&
-                    s.outputs[kMarginMax] <= req.static_margin_max;
-    const bool r = !design.optimization.min_rail_exit_speed ||
-                   s.outputs[kRailExitSpeed] >= *design.optimization.min_rail_exit_speed;
+                    s.outputs[kMarginMax] <= req.static_margin_max.value_or(INFINITY);
+    const bool r =
+        !req.min_rail_exit_speed || s.outputs[kRailExitSpeed] >= *req.min_rail_exit_speed;
     if (std::isfinite(s.outputs[kLandingDownrange])) {
       m.landing_points.emplace_back(s.outputs[kLandingDownrange], s.outputs[kLandingCrossrange]);
     }
@@ -315,8 +315,8 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   };
   add("apogee within the band", apogee_ok);
   add("static margin within the band over the ascent", margin_ok);
-  // Only when a minimum rail-exit speed is configured (optimization.min_rail_exit_speed).
-  if (design.optimization.min_rail_exit_speed) add("rail-exit speed above the minimum", rail_ok);
+  // Only when a minimum rail-exit speed is configured (requirements.min_rail_exit_speed).
+  if (req.min_rail_exit_speed) add("rail-exit speed above the minimum", rail_ok);
   add("all requirements together", all_ok);
   // Flights to landing: P(landing within the radius of the site), a failed sample or one that
   // did not land counting as outside, as for the others.
@@ -645,7 +645,8 @@ std::string run_monte_carlo_study(
 std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,
-    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather,
+    McSummary* summary_out) {
   const MonteCarloRunner runner(design, study);
   const FlownSamples flown = fly_samples(runner, settings, dir, gather);
   if (settings.rank != 0) return "";
@@ -653,6 +654,7 @@ std::string run_monte_carlo(
   summary.flown = flown.flown;
   summary.resumed = flown.resumed;
   summary.seconds = flown.seconds;
+  if (summary_out) *summary_out = summary;
   write_text_file(dir / "summary.csv", mc_summary_csv(summary));
   write_text_file(dir / "summary.json", mc_summary_json(summary));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(design));

@@ -123,11 +123,13 @@ std::string run_monte_carlo_study(
 /// The same for a design and study already loaded (the study's nominal changes applied).
 /// Writes samples.csv, summary.csv, summary.json, ellipses.csv, config.resolved.yaml, for a
 /// study flown to landing at a site with a position landing.kml, and with gnuplot, mc.gp and
-/// its plots. Returns "" on MPI ranks other than 0.
+/// its plots. Returns "" on MPI ranks other than 0. `summary`, when given, receives the
+/// statistics (the design job's verdict takes its probabilities).
 std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,
-    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {},
+    McSummary* summary = nullptr);
 
 /// Reruns sample `index` alone and returns its inputs and full flight; writes its trajectory.
 std::string replay_monte_carlo_sample(const ConfigSource& source,

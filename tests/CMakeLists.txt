@@ -5,6 +5,7 @@ add_executable(caliber_tests
   test_aero.cpp
   test_aero_tables_file.cpp
   test_aero_envelope.cpp
+  test_ascent_margin.cpp
   test_atmosphere.cpp
   test_catalog.cpp
   test_config.cpp
@@ -31,6 +32,7 @@ add_executable(caliber_tests
   test_real_flights.cpp
   test_report.cpp
   test_rocket_config.cpp
+  test_requirements.cpp
   test_schema.cpp
   test_turbulence.cpp
   test_units.cpp

@@ -216,7 +216,7 @@ OrkImport import_ork(const OrkDesign& d, const OrkImportSettings& s) {
   c.aero.drag_source = DragSource::build_up;
   c.aero.interference = Interference::classical_barrowman;
   c.aero.moment_reference = kNaN;
-  c.aero.grid_spec.mach = default_mach_axis(1.2 * c.optimization.max_mach);
+  c.aero.grid_spec.mach = default_mach_axis(1.2 * c.requirements.max_mach);
   c.optimization.design_wind = kNaN;
   for (VariableRange* v :
        {&c.optimization.impulse, &c.optimization.empty_mass, &c.optimization.fin_size}) {

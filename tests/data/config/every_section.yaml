@@ -68,12 +68,20 @@ recovery:
     - {name: drogue, cd_area: 0.5 m^2, deploy: delay, delay: 1 s, opening_time: 0.5 s, inflation_exponent: 2, released_by: main}
     - {name: main, cd_area: 120 ft^2, deploy: altitude, altitude: 1500 ft, opening_time: 1.5 s, inflation_exponent: 6}
 requirements:
-  landing_radius: 2 km
+  preset: launch-canada
   apogee: 10000 ft
   apogee_tolerance: 300 ft
   static_margin_min: 1.5
   static_margin_max: 3
+  launch_wind_margin: 1.2
+  min_launch_wind: 6 m/s
+  min_rail_exit_speed: 25 m/s
+  min_thrust_to_weight: 4.5
+  max_mach: 0.85
+  max_acceleration: 12 g
+  min_probability: 0.8
   payload_mass: 4 kg
+  landing_radius: 2 km
 optimization:
   objective: robust
   solver: cobyla
@@ -81,9 +89,6 @@ optimization:
   empty_mass: {min: 20 kg, max: 28 kg, frozen: true}
   fin_size: {min: 0.1 m, max: 0.2 m}
   design_wind: 4 m/s
-  min_rail_exit_speed: 25 m/s
-  max_mach: 0.85
-  max_acceleration: 12 g
 simulation: {model: 6dof, integrator: dopri, step: 0.005 s, tolerance: 1e-9, max_time: 200 s, output_interval: 0.1 s, to_landing: true}
 monte_carlo:
   name: "every distribution"
