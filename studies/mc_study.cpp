@@ -347,7 +347,63 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
       m.ellipses.push_back(std::move(ring));
     }
   }
+  // Histograms, with the requirement limits that apply to each output.
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    Histogram& h = m.histograms[static_cast<std::size_t>(k)];
+    h = histogram(out_values[static_cast<std::size_t>(k)], 40);
+    h.failed = m.failed;
+    if (k == kApogee)
+      h.band = {req.apogee - req.apogee_tolerance, req.apogee + req.apogee_tolerance};
+    if (k == kMarginRailExit || k == kMarginMin || k == kMarginMax)
+      h.band = {req.static_margin_min, req.static_margin_max};
+    if (k == kRailExitSpeed && design.optimization.min_rail_exit_speed)
+      h.band = {*design.optimization.min_rail_exit_speed};
+  }
   return m;
+}
+
+Histogram histogram(const std::vector<double>& values, int bins) {
+  Histogram h;
+  double lo = INFINITY, hi = -INFINITY;
+  for (double v : values) {
+    if (!std::isfinite(v)) {
+      ++h.no_value;
+      continue;
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(hi > lo) || bins < 1) {
+    h.binned = static_cast<long>(values.size()) - h.no_value;
+    return h;
+  }
+  h.low = lo;
+  h.width = (hi - lo) / bins;
+  h.counts.assign(static_cast<std::size_t>(bins), 0);
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    const double i = std::floor((v - lo) / h.width);
+    ++h.counts[static_cast<std::size_t>(std::clamp(i, 0.0, bins - 1.0))];
+    ++h.binned;
+  }
+  return h;
+}
+
+std::string mc_histogram_csv(const Histogram& h) {
+  CsvWriter csv;
+  csv.header({"bin_low", "bin_high", "bin_centre", "count"});
+  for (std::size_t i = 0; i < h.counts.size(); ++i) {
+    const double a = h.low + static_cast<double>(i) * h.width;
+    csv.number(a).number(a + h.width).number(a + 0.5 * h.width).integer(h.counts[i]).end_row();
+  }
+  return csv.take();
+}
+
+std::string histogram_caption(const Histogram& h) {
+  std::string c = std::to_string(h.binned) + " samples";
+  if (h.failed > 0) c += "; " + std::to_string(h.failed) + " failed samples excluded";
+  if (h.no_value > 0) c += "; " + std::to_string(h.no_value) + " without a value excluded";
+  return c;
 }
 
 std::string format_mc_text(const McSummary& m) {
@@ -479,20 +535,30 @@ std::string mc_gnuplot_script(const McSummary& m, std::size_t first) {
         "noenhanced\nset grid\n"
         "set style fill solid 0.6\nset key off\n";
   for (int k = 0; k < kMcOutputCount; ++k) {
-    const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
-    if (!(s.max > s.min)) continue;
+    const Histogram& h = m.histograms[static_cast<std::size_t>(k)];
+    if (h.counts.empty()) continue;
     const McOutputInfo& info = mc_outputs()[k];
-    const double width = (s.max - s.min) / 40.0;
-    const std::size_t col = first + static_cast<std::size_t>(k);
-    gp << "set output " << gnuplot_string(std::string("hist_") + info.column + ".png")
-       << "\nset title "
-       << gnuplot_string(std::string(info.label) + " (" + std::to_string(s.count) + " samples)")
+    const std::string name = std::string("hist_") + info.column;
+    gp << "set output " << gnuplot_string(name + ".png") << "\nset title "
+       << gnuplot_string(std::string(info.label) + " (" + histogram_caption(h) + ")")
        << "\nset xlabel " << gnuplot_string(std::string(info.label) + " [" + info.unit + "]")
-       << "\nset ylabel 'samples'\nbw = " << format_number(width)
-       << "\nbin(x) = bw*floor(x/bw) + bw/2\n"
-       << "plot 'samples.csv' skip 1 using (strcol(2) eq 'ok' ? bin($" << col
-       << ") : NaN):(1.0) smooth frequency with boxes\n";
+       << "\nset ylabel 'samples'\nunset arrow\nset yrange [0:*]\n";
+    // The band as vertical lines; the x range widened to show them.
+    double lo = h.low, hi = h.low + h.width * static_cast<double>(h.counts.size());
+    for (double b : h.band) {
+      gp << "set arrow from " << format_number(b) << ", graph 0 to " << format_number(b)
+         << ", graph 1 nohead lw 2 lc 'red' front\n";
+      lo = std::min(lo, b);
+      hi = std::max(hi, b);
+    }
+    const double pad = 0.03 * (hi - lo);
+    gp << "set xrange [" << format_number(lo - pad) << ":" << format_number(hi + pad) << "]\n"
+       << (h.band.empty() ? "set key off\n" : "set key on\n") << "plot "
+       << gnuplot_string(name + ".csv") << " skip 1 using 3:4:($2-$1) with boxes"
+       << (h.band.empty() ? "" : " title 'samples', NaN with lines lw 2 lc 'red' title 'required'")
+       << "\n";
   }
+  gp << "unset arrow\nset xrange [*:*]\nset yrange [*:*]\nset key off\n";
   if (!m.ellipses.empty()) {
     gp << "set output 'dispersion.png'\nset title 'apogee position with 1, 2 and 3 sigma "
           "ellipses'\n"
@@ -594,9 +660,16 @@ std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
+  return run_monte_carlo_run(design, study, settings, dir, gather).text;
+}
+
+McRun run_monte_carlo_run(
+    const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
+    const std::filesystem::path& dir,
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
   const MonteCarloRunner runner(design, study);
   const FlownSamples flown = fly_samples(runner, settings, dir, gather);
-  if (settings.rank != 0) return "";
+  if (settings.rank != 0) return {};
   McSummary summary = summarise_monte_carlo(design, study, runner.input_names(), flown.samples);
   summary.flown = flown.flown;
   summary.resumed = flown.resumed;
@@ -605,14 +678,22 @@ std::string run_monte_carlo(
   write_text_file(dir / "summary.json", mc_summary_json(summary));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(design));
   write_text_file(dir / "ellipses.csv", mc_ellipses_csv(summary));
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const Histogram& h = summary.histograms[static_cast<std::size_t>(k)];
+    if (h.counts.empty()) continue;
+    write_text_file(dir / (std::string("hist_") + mc_outputs()[k].column + ".csv"),
+                    mc_histogram_csv(h));
+  }
   bool plotted = false;
   if (gnuplot_available()) {
     write_text_file(dir / "mc.gp", mc_gnuplot_script(summary, 4 + runner.input_names().size()));
     plotted = run_gnuplot(dir / "mc.gp");
   }
-  return format_mc_text(summary) + "\nwrote " + dir.string() +
-         "/samples.csv, summary.csv, summary.json" +
-         (plotted && !summary.ellipses.empty() ? ", histograms and dispersion.png" : "") + "\n";
+  std::string text =
+      format_mc_text(summary) + "\nwrote " + dir.string() +
+      "/samples.csv, summary.csv, summary.json, hist_*.csv" +
+      (plotted && !summary.ellipses.empty() ? ", histograms and dispersion.png" : "") + "\n";
+  return {std::move(summary), std::move(text)};
 }
 
 std::string replay_monte_carlo_sample(const ConfigSource& source,

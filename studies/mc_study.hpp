@@ -35,6 +35,21 @@ struct Sensitivity {
 Sensitivity rank_regression(const std::vector<std::vector<double>>& inputs,
                             const std::vector<double>& output);
 
+/// One output's histogram over the samples that have a finite value of it, binned in C++ (a
+/// failed sample's empty row would otherwise split a plotting program's counting).
+struct Histogram {
+  double low = 0.0, width = 0.0;  ///< first bin's lower edge and the bin width, report units
+  std::vector<long> counts;       ///< per bin; bin i is [low + i width, low + (i+1) width)
+  long binned = 0;                ///< samples counted in the bins
+  long failed = 0;                ///< failed samples, excluded
+  long no_value = 0;              ///< successful samples without a finite value, excluded
+  /// Requirement limits on this output (report units): drawn as vertical lines.
+  std::vector<double> band;
+};
+/// Histogram of the finite values in `bins` equal bins from their minimum to their maximum (the
+/// maximum falls in the last bin); no bins when fewer than two distinct finite values.
+Histogram histogram(const std::vector<double>& values, int bins);
+
 /// One requirement's probability over all samples (a failed sample does not meet it).
 struct RequirementProbability {
   std::string name;
@@ -65,6 +80,7 @@ struct McSummary {
   /// Apogee positions' 1, 2 and 3 sigma ellipses of the sample covariance: for each sigma,
   /// 101 (downrange, cross-range) points [m]; empty with fewer than 3 successful samples.
   std::vector<std::vector<std::array<double, 2>>> ellipses;
+  std::array<Histogram, kMcOutputCount> histograms;  ///< 40 bins each
 };
 
 /// The statistics of samples of `study` on `design` (their inputs named `input_names`).
@@ -83,8 +99,13 @@ std::string mc_summary_csv(const McSummary& summary);
 std::string mc_summary_json(const McSummary& summary);
 /// ellipses.csv: sigma, downrange_m, crossrange_m, a blank line after each ellipse.
 std::string mc_ellipses_csv(const McSummary& summary);
-/// mc.gp: a histogram per output that varies and the dispersion plot, from samples.csv
-/// (whose first output is column `first_output_column`, 1-based) and ellipses.csv.
+/// hist_<output>.csv: bin_low, bin_high, bin_centre, count (report units).
+std::string mc_histogram_csv(const Histogram& histogram);
+/// The caption of a histogram: "1234 samples; 5 failed samples excluded".
+std::string histogram_caption(const Histogram& histogram);
+/// mc.gp: a histogram per output that varies, drawn as boxes from its hist_<output>.csv with
+/// the requirement band as vertical lines, and the dispersion plot from samples.csv (whose
+/// first output is column `first_output_column`, 1-based) and ellipses.csv.
 std::string mc_gnuplot_script(const McSummary& summary, std::size_t first_output_column);
 
 /// samples.csv: its header and one sample's row (inputs and outputs in report units).
@@ -115,9 +136,20 @@ std::string run_monte_carlo_study(
     const std::filesystem::path& dir,
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
 
+/// A Monte Carlo run's statistics and its printed summary.
+struct McRun {
+  McSummary summary;
+  std::string text;  ///< "" on MPI ranks other than 0
+};
+
 /// The same for a design and study already loaded (the study's nominal changes applied).
-/// Writes samples.csv, summary.csv, summary.json, ellipses.csv, config.resolved.yaml and,
-/// with gnuplot, mc.gp and its plots. Returns "" on MPI ranks other than 0.
+/// Writes samples.csv, summary.csv, summary.json, ellipses.csv, hist_<output>.csv,
+/// config.resolved.yaml and, with gnuplot, mc.gp and its plots.
+McRun run_monte_carlo_run(
+    const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
+    const std::filesystem::path& dir,
+    const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
+/// run_monte_carlo_run's text. Returns "" on MPI ranks other than 0.
 std::string run_monte_carlo(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,
