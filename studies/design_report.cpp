@@ -1,10 +1,12 @@
 #include "studies/design_report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "lib/aero/aero_model.hpp"
 #include "lib/aero/geometry.hpp"
@@ -15,6 +17,7 @@
 #include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
 #include "studies/design_study.hpp"
+#include "studies/html_report.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
@@ -33,21 +36,6 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 UncertainParameter parameter(const std::string& path, Distribution d) {
   return uncertain_parameter(path, d);
 }
@@ -55,49 +43,50 @@ UncertainParameter parameter(const std::string& path, Distribution d) {
 // A report built twice in step: Markdown with files beside it, HTML with everything inline.
 class Report {
  public:
-  explicit Report(fs::path dir) : dir_(std::move(dir)) {}
+  Report(fs::path dir, std::string title)
+      : dir_(std::move(dir)), title_(std::move(title)), html_(title_) {}
+  void verdict(bool pass, const std::string& headline, const std::vector<std::string>& reasons) {
+    md_ << "**" << (pass ? "PASS" : "FAIL") << ": " << headline << "**\n\n";
+    for (const std::string& r : reasons) md_ << "- " << r << "\n";
+    md_ << "\n";
+    html_.verdict(pass, headline, reasons);
+  }
   void heading(const std::string& h) {
     md_ << "\n## " << h << "\n\n";
-    html_ << "<h2>" << html_escape(h) << "</h2>\n";
+    html_.heading(h);
   }
   void paragraph(const std::string& p) {
     md_ << p << "\n\n";
-    html_ << "<p>" << html_escape(p) << "</p>\n";
+    html_.paragraph(p);
   }
-  void preformatted(const std::string& text) {
+  void table(const ReportTable& t) {
+    md_ << markdown_table(t);
+    html_.table(t);
+  }
+  void preformatted(const std::string& text, const std::string& summary) {
     md_ << "```text\n" << text << (text.empty() || text.back() == '\n' ? "" : "\n") << "```\n\n";
-    html_ << "<pre>" << html_escape(text) << "</pre>\n";
+    html_.preformatted(text, summary);
   }
   void image(const fs::path& relative, const std::string& caption) {
     if (!fs::exists(dir_ / relative)) return;
     md_ << "![" << caption << "](" << relative.generic_string() << ")\n\n";
-    html_ << "<figure><img alt=\"" << html_escape(caption) << "\" src=\"data:image/png;base64,"
-          << base64(read_file(dir_ / relative)) << "\"><figcaption>" << html_escape(caption)
-          << "</figcaption></figure>\n";
+    html_.image(read_file(dir_ / relative), "image/png", caption);
   }
   void svg(const std::string& svg, const fs::path& relative, const std::string& caption) {
     write_text_file(dir_ / relative, svg);
     md_ << "![" << caption << "](" << relative.generic_string() << ")\n\n";
-    html_ << "<figure>" << svg << "<figcaption>" << html_escape(caption)
-          << "</figcaption></figure>\n";
+    html_.image(svg, "image/svg+xml", caption);
   }
-  void write(const std::string& title) {
-    write_text_file(dir_ / "report.md", "# " + title + "\n" + md_.str());
-    write_text_file(
-        dir_ / "report.html",
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
-            html_escape(title) +
-            "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 "
-            "1em;}"
-            "pre{background:#f4f4f4;padding:0.8em;overflow-x:auto;font-size:12px;}"
-            "img{max-width:100%;}figure{margin:1em 0;}figcaption{color:#555;font-size:13px;}"
-            "</style></head><body>\n<h1>" +
-            html_escape(title) + "</h1>\n" + html_.str() + "</body></html>\n");
+  void write() {
+    write_text_file(dir_ / "report.md", "# " + title_ + "\n" + md_.str());
+    write_text_file(dir_ / "report.html", html_.str());
   }
 
  private:
   fs::path dir_;
-  std::ostringstream md_, html_;
+  std::string title_;
+  HtmlDocument html_;
+  std::ostringstream md_;
 };
 
 }  // namespace
@@ -174,12 +163,23 @@ MonteCarloConfig default_robustness_study(const Config& c) {
   return mc;
 }
 
-std::string rocket_profile_svg(const Config& c) {
-  const SemiEmpiricalAero aero = aero_model(c);
+namespace {
+
+// One point marked on the drawing: a circle with a cross, its label in a row above (row < 0)
+// or below (row > 0) the body.
+struct ProfileMark {
+  double x = 0.0;  ///< [m] aft of the nose tip
+  const char* color = "#000";
+  std::string label;
+  int row = 1;
+};
+
+std::string profile_svg(const Config& c, const SemiEmpiricalAero& aero,
+                        const std::vector<ProfileMark>& marks) {
   const BodyGeometry& b = aero.body();
   const FinGeometry& f = aero.fins();
   const double w = 900, scale = (w - 60) / c.rocket.length;
-  const double h = 2 * (b.radius + f.span) * scale + 90, y0 = h / 2;
+  const double h = 2 * (b.radius + f.span) * scale + 110, y0 = h / 2;
   auto X = [&](double x) { return 30 + x * scale; };
   auto Y = [&](double r) { return y0 - r * scale; };
   std::ostringstream s;
@@ -211,25 +211,56 @@ std::string rocket_profile_svg(const Config& c) {
       << X(x0 + f.sweep_length + f.tip_chord) << "," << Y(side * (r + f.span)) << " "
       << X(x0 + f.root_chord) << "," << Y(side * r) << "\"/>\n";
   }
-  auto marker = [&](double x, const char* color, const std::string& label, double dy) {
-    s << "<circle cx=\"" << X(x) << "\" cy=\"" << y0 << "\" r=\"7\" fill=\"none\" stroke=\""
-      << color << "\" stroke-width=\"2\"/><line x1=\"" << X(x) << "\" y1=\"" << y0 - 7 << "\" x2=\""
-      << X(x) << "\" y2=\"" << y0 + 7 << "\" stroke=\"" << color << "\"/><line x1=\"" << X(x) - 7
-      << "\" y1=\"" << y0 << "\" x2=\"" << X(x) + 7 << "\" y2=\"" << y0 << "\" stroke=\"" << color
-      << "\"/><text x=\"" << X(x) - 30 << "\" y=\"" << y0 + dy << "\" fill=\"" << color << "\">"
-      << label << "</text>\n";
-  };
-  marker(c.mass_model().loaded().cg, "#c00",
-         "CG loaded " + fixed("%.3f", c.mass_model().loaded().cg) + " m", -b.radius * scale - 22);
-  marker(c.mass_model().empty().cg, "#e70",
-         "CG empty " + fixed("%.3f", c.mass_model().empty().cg) + " m", -b.radius * scale - 8);
-  const double xcp = aero.x_cp(0.0, 0.3);
-  marker(xcp, "#06a", "CP " + fixed("%.3f", xcp) + " m (Mach 0.3)", b.radius * scale + 20);
+  for (const ProfileMark& m : marks) {
+    const double x = X(m.x);
+    // Labels centred on their mark, kept inside the drawing (about 6 px per character).
+    const double half = 3.2 * static_cast<double>(m.label.size());
+    const double tx = std::clamp(x, half + 4, w - half - 4);
+    const double ty = m.row < 0 ? y0 - b.radius * scale - 8 - 15 * (-m.row - 1)
+                                : y0 + b.radius * scale + 18 + 15 * (m.row - 1);
+    s << "<circle cx=\"" << x << "\" cy=\"" << y0 << "\" r=\"7\" fill=\"none\" stroke=\"" << m.color
+      << "\" stroke-width=\"2\"/><line x1=\"" << x << "\" y1=\"" << y0 - 7 << "\" x2=\"" << x
+      << "\" y2=\"" << y0 + 7 << "\" stroke=\"" << m.color << "\"/><line x1=\"" << x - 7
+      << "\" y1=\"" << y0 << "\" x2=\"" << x + 7 << "\" y2=\"" << y0 << "\" stroke=\"" << m.color
+      << "\"/><text x=\"" << tx << "\" y=\"" << ty << "\" text-anchor=\"middle\" fill=\"" << m.color
+      << "\">" << m.label << "</text>\n";
+  }
   s << "<text x=\"30\" y=\"" << h - 8 << "\">length " << c.rocket.length << " m, diameter "
     << c.rocket.diameter << " m, " << f.count << " fins: root " << fixed("%.3f", f.root_chord)
     << ", tip " << fixed("%.3f", f.tip_chord) << ", span " << fixed("%.3f", f.span)
     << " m</text>\n</svg>\n";
   return s.str();
+}
+
+}  // namespace
+
+std::string rocket_profile_svg(const Config& c) {
+  const SemiEmpiricalAero aero = aero_model(c);
+  const double loaded = c.mass_model().loaded().cg, empty = c.mass_model().empty().cg;
+  const double xcp = aero.x_cp(0.0, 0.3);
+  return profile_svg(c, aero,
+                     {{loaded, "#c00", "CG loaded " + fixed("%.3f", loaded) + " m", -2},
+                      {empty, "#e70", "CG empty " + fixed("%.3f", empty) + " m", -1},
+                      {xcp, "#06a", "CP " + fixed("%.3f", xcp) + " m (Mach 0.3)", 1}});
+}
+
+std::string rocket_profile_svg(const Config& c, double liftoff_mach, double burnout_mach) {
+  const SemiEmpiricalAero aero = aero_model(c);
+  const double loaded = c.mass_model().loaded().cg, empty = c.mass_model().empty().cg;
+  const double cp0 = aero.x_cp(0.0, liftoff_mach), cp1 = aero.x_cp(0.0, burnout_mach);
+  const double d = c.rocket.diameter;
+  return profile_svg(
+      c, aero,
+      {{loaded, "#c00", "CG lift-off " + fixed("%.3f", loaded) + " m", -2},
+       {empty, "#e70", "CG burnout " + fixed("%.3f", empty) + " m", -1},
+       {cp0, "#06a",
+        "CP lift-off " + fixed("%.3f", cp0) + " m (Mach " + fixed("%.2f", liftoff_mach) +
+            "): margin " + fixed("%.2f", (cp0 - loaded) / d) + " cal",
+        1},
+       {cp1, "#609",
+        "CP burnout " + fixed("%.3f", cp1) + " m (Mach " + fixed("%.2f", burnout_mach) +
+            "): margin " + fixed("%.2f", (cp1 - empty) / d) + " cal",
+        2}});
 }
 
 namespace {
@@ -257,33 +288,71 @@ DesignFlights fly_design(const Config& design) {
   return fl;
 }
 
-const char* const kFlightScript =
-    "# 6DOF flight plots written by caliber; rerun with: gnuplot flight.gp\n"
-    "set datafile separator ','\nset terminal pngcairo size 1100,800 font ',10' "
-    "noenhanced\nset grid\n"
-    "set output 'flight.png'\nset multiplot layout 2,2 title '6DOF flight of the "
-    "design'\n"
-    "set xlabel 'downrange [m]'\nset ylabel 'altitude [m]'\n"
-    "plot 'trajectory_6dof.csv' skip 1 using 2:4 with lines title '6DOF', "
-    "'trajectory_2dof.csv' skip 1 using 2:3 with lines dt 2 title '2DOF'\n"
-    "set xlabel 'time [s]'\nset ylabel 'static margin after rail exit [cal]'\n"
-    "plot 'trajectory_6dof.csv' skip 1 using 1:($20 == 1 ? NaN : $19) with lines "
-    "notitle\n"
-    "set ylabel 'alpha, beta after rail exit [deg]'\nplot 'trajectory_6dof.csv' skip 1 "
-    "using 1:($20 == 1 ? NaN : $15) with lines "
-    "title 'alpha', '' skip 1 using 1:($20 == 1 ? NaN : $16) with lines title 'beta'\n"
-    "set ylabel 'Mach'\nplot 'trajectory_6dof.csv' skip 1 using 1:17 with lines "
-    "notitle\nunset multiplot\n";
+// The flight plots: the requirement bands drawn where a plot shows a required quantity (the
+// apogee band on the trajectory, the static-margin band over time).
+std::string flight_script(const RequirementsConfig& r) {
+  const std::string sm0 = format_number(r.static_margin_min),
+                    sm1 = format_number(r.static_margin_max);
+  const std::string a0 = format_number(r.apogee - r.apogee_tolerance),
+                    a1 = format_number(r.apogee + r.apogee_tolerance);
+  const std::string band = gnuplot_string("required " + sm0 + " to " + sm1 + " cal");
+  const std::string margin = "'trajectory_6dof.csv' skip 1 using 1:($20 == 1 ? NaN : $19)";
+  return "# 6DOF flight plots written by caliber; rerun with: gnuplot flight.gp\n"
+         "set datafile separator ','\nset terminal pngcairo size 1100,800 font ',10' "
+         "noenhanced\nset grid\n"
+         "set output 'flight.png'\nset multiplot layout 2,2 title '6DOF flight of the design'\n"
+         "set xlabel 'downrange [m]'\nset ylabel 'altitude [m]'\n"
+         "plot 'trajectory_6dof.csv' skip 1 using 2:4 with lines title '6DOF', "
+         "'trajectory_2dof.csv' skip 1 using 2:3 with lines dt 2 title '2DOF', " +
+         a0 + " with lines lc 'red' dt 3 title 'apogee band', " + a1 +
+         " with lines lc 'red' dt 3 notitle\n"
+         "set xlabel 'time [s]'\nset ylabel 'static margin after rail exit [cal]'\n"
+         "plot " +
+         margin + " with lines notitle, " + sm0 + " with lines lc 'red' dt 2 title " + band + ", " +
+         sm1 +
+         " with lines lc 'red' dt 2 notitle\n"
+         "set ylabel 'alpha, beta after rail exit [deg]'\nplot 'trajectory_6dof.csv' skip 1 "
+         "using 1:($20 == 1 ? NaN : $15) with lines "
+         "title 'alpha', '' skip 1 using 1:($20 == 1 ? NaN : $16) with lines title 'beta'\n"
+         "set ylabel 'Mach'\nplot 'trajectory_6dof.csv' skip 1 using 1:17 with lines "
+         "notitle\nunset multiplot\n"
+         "set terminal pngcairo size 900,450 font ',10' noenhanced\n"
+         "set output 'static_margin.png'\n"
+         "set title 'static margin of the 6DOF flight after rail exit, the required band shaded'\n"
+         "set xlabel 'time [s]'\nset ylabel 'static margin [cal]'\n"
+         "plot 'trajectory_6dof.csv' skip 1 using 1:(" +
+         sm0 + "):(" + sm1 + ") with filledcurves fc 'web-green' fs transparent solid 0.2 title " +
+         band + ", " + margin + " with lines lw 2 lc 'blue' title 'static margin'\n";
+}
 
-// Writes the trajectories and, with gnuplot, the flight plot.
-void write_design_flights(const DesignFlights& fl, const fs::path& dir) {
+// Writes the trajectories and, with gnuplot, the flight plots.
+void write_design_flights(const DesignFlights& fl, const RequirementsConfig& r,
+                          const fs::path& dir) {
   if (!fl.error.empty()) return;
   write_trajectory6d_csv(dir / "trajectory_6dof.csv", fl.six.trajectory);
   write_trajectory_csv(dir / "trajectory_2dof.csv", fl.two.trajectory);
   if (gnuplot_available()) {
-    write_text_file(dir / "flight.gp", kFlightScript);
+    write_text_file(dir / "flight.gp", flight_script(r));
     run_gnuplot(dir / "flight.gp");
   }
+}
+
+// The 6DOF flight's Mach at rail exit and at burnout (0 when the trajectory is empty).
+std::pair<double, double> liftoff_burnout_mach(const Flight6DOutput& six) {
+  double liftoff = 0.0, burnout = 0.0, nearest = INFINITY;
+  bool off_rail = false;
+  for (const Trajectory6DSample& p : six.trajectory) {
+    if (!off_rail && !p.on_rail) {
+      liftoff = p.mach;
+      off_rail = true;
+    }
+    const double dt = std::abs(p.time - six.result.flight.burnout_time);
+    if (dt < nearest) {
+      nearest = dt;
+      burnout = p.mach;
+    }
+  }
+  return {liftoff, burnout};
 }
 
 }  // namespace
@@ -346,23 +415,37 @@ std::string design_timing_text(const DesignJob& job) {
 }
 
 void write_design_report(const DesignJob& job, const fs::path& dir) {
-  Report report(dir);
-  report.paragraph(design_verdict(job));
+  Report report(dir, "caliber design report: " + job.name);
+  report.verdict(job.feasible && job.flight_error.empty(), design_verdict(job),
+                 design_verdict_reasons(job));
+  report.heading("Requirements");
+  report.table(requirements_table(job));
+  if (job.mc.samples > 0) report.table(mc_probability_table(job.mc));
   report.heading("Design");
-  report.svg(rocket_profile_svg(job.design), "profile.svg",
-             "side view with the CG (loaded, empty) and the CP at Mach 0.3");
-  report.preformatted(job.optimize_text);
+  if (job.liftoff_mach > 0.0) {
+    report.svg(rocket_profile_svg(job.design, job.liftoff_mach, job.burnout_mach), "profile.svg",
+               "side view with the CG and the CP (alpha 0) at lift-off (rail exit, loaded) and "
+               "at burnout (empty), at the Mach of the 6DOF flight");
+  } else {
+    report.svg(rocket_profile_svg(job.design), "profile.svg",
+               "side view with the CG (loaded, empty) and the CP at Mach 0.3");
+  }
+  report.table(design_variables_table(job));
+  report.preformatted(job.optimize_text, "optimizer output");
   report.heading("Requirement map");
   report.image("derive/requirement_map.png",
                "apogee over total impulse x empty mass, the band in red");
-  report.preformatted(job.derive_text);
+  report.preformatted(job.derive_text, "requirement derivation output");
   report.heading("6DOF flight and the 2DOF beside it");
   if (!job.flight_error.empty()) {
     report.paragraph("The 6DOF flight of the design failed: " + job.flight_error);
   } else {
-    report.preformatted(format_flight_comparison(job.flight_2dof, job.flight_6dof));
+    report.table(flight_comparison_table(job.flight_2dof, job.flight_6dof));
+    report.image("flight/static_margin.png",
+                 "static margin over the 6DOF flight after rail exit, the required band shaded");
     report.image("flight/flight.png",
-                 "6DOF trajectory, static margin, angles of attack and Mach over the flight");
+                 "6DOF trajectory (apogee band dotted), static margin (band dashed), angles of "
+                 "attack and Mach over the flight");
   }
   report.heading("Static margin and fin sizing");
   report.image("fins/margin_alpha_mach.png",
@@ -370,21 +453,32 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
   report.image("fins/margin_wind_rail_exit.png",
                "static margin at rail exit over cross wind and rail-exit speed");
   report.image("fins/margin_fin_size.png", "static margin over the ascent against fin size");
-  report.preformatted(job.fins_text);
+  report.preformatted(job.fins_text, "fin-sizing study output");
   report.heading("Monte Carlo robustness check");
-  report.preformatted(job.mc_text);
-  report.image("mc/dispersion.png", "apogee positions with 1, 2 and 3 sigma ellipses");
-  for (const McOutputInfo& o : mc_outputs()) {
-    report.image(fs::path("mc") / (std::string("hist_") + o.column + ".png"),
-                 std::string(o.label) + " histogram");
+  if (job.mc.samples > 0) {
+    std::string failed =
+        std::to_string(job.mc.failed) + " of " + std::to_string(job.mc.samples) + " samples failed";
+    for (const auto& [why, count] : job.mc.failures)
+      failed += "; " + std::to_string(count) + ": " + why;
+    report.paragraph(failed + ".");
+    report.table(mc_statistics_table(job.mc));
   }
+  report.image("mc/dispersion.png", "apogee positions with 1, 2 and 3 sigma ellipses");
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const McOutputInfo& o = mc_outputs()[k];
+    const Histogram& h = job.mc.histograms[static_cast<std::size_t>(k)];
+    report.image(fs::path("mc") / (std::string("hist_") + o.column + ".png"),
+                 std::string(o.label) + " histogram: " + histogram_caption(h) +
+                     (h.band.empty() ? "" : "; the requirement in red"));
+  }
+  report.preformatted(job.mc_text, "Monte Carlo output");
   report.heading("Run");
   report.paragraph(
       "Every table above is also in the CSV files beside this report, with the gnuplot scripts "
-      "that drew the "
-      "plots; the resolved configuration is config.resolved.yaml and the design design.yaml.");
-  report.preformatted(design_timing_text(job));
-  report.write("caliber design report: " + job.name);
+      "that drew the plots; the resolved configuration is config.resolved.yaml and the design "
+      "design.yaml.");
+  report.table(timing_table(job));
+  report.write();
 }
 
 DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Override>& overrides,
@@ -407,17 +501,23 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   });
   job.feasible = optimized.feasible;
   job.optimize_text = optimized.text;
+  job.checks = optimized.study.checks;
+  job.evaluation = optimized.study.evaluation;
+  job.free_names = optimized.study.free_names;
+  job.at_bounds = optimized.study.at_bounds;
   job.design = load_config_file((dir / "optimize" / "design.yaml").string());
   write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
   const DesignFlights flights = timed("6DOF flight of the design", [&] {
     DesignFlights fl = fly_design(job.design);
-    write_design_flights(fl, dir / "flight");
+    write_design_flights(fl, job.design.requirements, dir / "flight");
     return fl;
   });
   job.flight_error = flights.error;
   job.flight_2dof = flights.two.result;
   job.flight_6dof = flights.six.result;
+  if (flights.error.empty())
+    std::tie(job.liftoff_mach, job.burnout_mach) = liftoff_burnout_mach(flights.six);
   job.fins_text = timed("fin-sizing study", [&] {
     return run_fin_sizing(
                ConfigSource{resolved_config_yaml(job.design), "design.yaml", dir.string()}, {},
@@ -427,8 +527,10 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const MonteCarloConfig study = design_job_study(c, job.design);
   McRunSettings settings;
   settings.threads = threads;
-  job.mc_text = timed("Monte Carlo robustness check",
-                      [&] { return run_monte_carlo(job.design, study, settings, dir / "mc"); });
+  McRun mc = timed("Monte Carlo robustness check",
+                   [&] { return run_monte_carlo_run(job.design, study, settings, dir / "mc"); });
+  job.mc_text = std::move(mc.text);
+  job.mc = std::move(mc.summary);
   write_design_report(job, dir);
   DesignJobResult result;
   result.meets_requirements = job.feasible;

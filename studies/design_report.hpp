@@ -9,6 +9,8 @@
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
 #include "sim/flight6d.hpp"
+#include "studies/design_study.hpp"
+#include "studies/mc_study.hpp"
 
 namespace caliber {
 
@@ -28,6 +30,13 @@ struct DesignJob {
   FlightResult flight_2dof;
   Flight6DResult flight_6dof;
   std::vector<std::pair<std::string, double>> stages;  ///< name, [s]
+  std::vector<RequirementCheck> checks;  ///< the requirements at the design (its 2DOF flight)
+  DesignEvaluation evaluation;           ///< the design variables and the 2DOF flight
+  std::vector<std::string> free_names;   ///< the optimizer's free variables
+  std::vector<std::string> at_bounds;    ///< "impulse at its lower bound", ...
+  /// Mach of the 6DOF flight at rail exit and at burnout: where the CP is drawn (0: not flown).
+  double liftoff_mach = 0.0, burnout_mach = 0.0;
+  McSummary mc;  ///< the Monte Carlo robustness check's statistics
 };
 
 /// The report's verdict in one sentence.
@@ -59,6 +68,10 @@ std::string format_flight_comparison(const FlightResult& two_dof, const Flight6D
 /// SVG side view of the rocket (nose profile, body, fins) with the CG (loaded and empty) and
 /// the CP (alpha 0, Mach 0.3) marked.
 std::string rocket_profile_svg(const Config& config);
+
+/// The same drawing with the CG and the CP (alpha 0) at lift-off (loaded CG, `liftoff_mach`)
+/// and at burnout (empty CG, `burnout_mach`), and the static margins they give.
+std::string rocket_profile_svg(const Config& config, double liftoff_mach, double burnout_mach);
 
 /// Base64 (RFC 4648) of bytes, for images embedded in the HTML report.
 std::string base64(const std::string& bytes);

@@ -302,8 +302,9 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
   const OptimizeStudy s = compute_optimize_study(c, verify);
   write_text_file(dir / "design.yaml", resolved_config_yaml(s.design));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  return {s.feasible, format_optimize_text(s, stats) + "wrote " + (dir / "design.yaml").string() +
-                          " (takes caliber sim and caliber mc)\n"};
+  std::string text = format_optimize_text(s, stats) + "wrote " + (dir / "design.yaml").string() +
+                     " (takes caliber sim and caliber mc)\n";
+  return {s.feasible, std::move(text), s};
 }
 
 }  // namespace caliber

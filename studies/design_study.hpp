@@ -89,6 +89,7 @@ std::string format_optimize_text(const OptimizeStudy& study, bool stats);
 struct OptimizeOutcome {
   bool feasible = false;
   std::string text;
+  OptimizeStudy study;  ///< what the text was rendered from
 };
 
 /// Optimizes the design, reports it and writes design.yaml and the resolved configuration.

@@ -1,0 +1,320 @@
+#include "studies/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lib/core/numbers.hpp"
+#include "lib/core/units.hpp"
+#include "studies/output.hpp"
+
+namespace caliber {
+namespace {
+
+// Widths: the body is at most 960 px with 16 px padding, so a 1000 px window shows it whole;
+// tables and terminal text scroll inside their own boxes instead of widening the page.
+const char* const kStyle =
+    "*{box-sizing:border-box}"
+    "body{font-family:sans-serif;font-size:15px;line-height:1.4;color:#222;max-width:960px;"
+    "margin:1em auto;padding:0 16px}"
+    "h1{font-size:24px;margin:0.4em 0}h2{font-size:19px;margin-top:1.6em;"
+    "border-bottom:1px solid #ccc}"
+    ".verdict{border-left:10px solid;border-radius:4px;padding:0.6em 1em;margin:1em 0}"
+    ".verdict.pass{border-color:#1a7f37;background:#e6f4ea}"
+    ".verdict.fail{border-color:#c62828;background:#fdecea}"
+    ".verdict .headline{font-size:18px;font-weight:bold;margin:0.2em 0}"
+    ".verdict ul{margin:0.4em 0;padding-left:1.4em}"
+    ".scroll{overflow-x:auto;max-width:100%}"
+    "table{border-collapse:collapse;margin:0.6em 0;font-size:14px}"
+    "th,td{padding:3px 10px;border-bottom:1px solid #ddd;text-align:right;"
+    "overflow-wrap:anywhere}"
+    "th:first-child,td:first-child{text-align:left}th{background:#f0f0f0}"
+    "tr.pass td:last-child{background:#d7f0dd;color:#0b5a23;font-weight:bold}"
+    "tr.fail td{background:#fde0de}tr.fail td:last-child{color:#a01010;font-weight:bold}"
+    "caption{caption-side:bottom;text-align:left;color:#555;font-size:13px;padding-top:4px}"
+    "pre{background:#f4f4f4;padding:0.8em;overflow-x:auto;max-width:100%;font-size:12px;"
+    "white-space:pre}"
+    "details{margin:0.6em 0}summary{cursor:pointer;color:#345}"
+    "img{max-width:100%;height:auto;display:block}"
+    "figure{margin:1em 0}figcaption{color:#555;font-size:13px}";
+
+const auto fixed = format_fixed;
+
+std::string with_unit(double v, const std::string& unit, const char* format = "%.3f") {
+  return fixed(format, v) + (unit.empty() ? "" : " " + unit);
+}
+
+}  // namespace
+
+std::string html_escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string html_table(const ReportTable& t) {
+  std::string s = "<div class=\"scroll\"><table";
+  if (!t.id.empty()) s += " id=\"" + html_escape(t.id) + "\"";
+  s += ">";
+  if (!t.caption.empty()) s += "<caption>" + html_escape(t.caption) + "</caption>";
+  s += "<thead><tr>";
+  for (const std::string& h : t.header) s += "<th>" + html_escape(h) + "</th>";
+  s += "</tr></thead>\n<tbody>\n";
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    s += "<tr";
+    if (i < t.row_classes.size() && !t.row_classes[i].empty())
+      s += " class=\"" + html_escape(t.row_classes[i]) + "\"";
+    s += ">";
+    for (const std::string& c : t.rows[i]) s += "<td>" + html_escape(c) + "</td>";
+    s += "</tr>\n";
+  }
+  return s + "</tbody></table></div>\n";
+}
+
+std::string markdown_table(const ReportTable& t) {
+  const auto cell = [](const std::string& c) {
+    std::string out;
+    for (char ch : c) {
+      if (ch == '|') out += '\\';
+      out += (ch == '\n') ? ' ' : ch;
+    }
+    return out;
+  };
+  std::string s = "|";
+  for (const std::string& h : t.header) s += " " + cell(h) + " |";
+  s += "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) s += i == 0 ? " :--- |" : " ---: |";
+  s += "\n";
+  for (const auto& row : t.rows) {
+    s += "|";
+    for (const std::string& c : row) s += " " + cell(c) + " |";
+    s += "\n";
+  }
+  if (!t.caption.empty()) s += "\n*" + cell(t.caption) + "*\n";
+  return s + "\n";
+}
+
+void HtmlDocument::verdict(bool pass, const std::string& headline,
+                           const std::vector<std::string>& reasons) {
+  body_ += std::string("<div id=\"verdict\" class=\"verdict ") + (pass ? "pass" : "fail") +
+           "\"><p class=\"headline\">" + (pass ? "PASS: " : "FAIL: ") + html_escape(headline) +
+           "</p>";
+  if (!reasons.empty()) {
+    body_ += "<ul>";
+    for (const std::string& r : reasons) body_ += "<li>" + html_escape(r) + "</li>";
+    body_ += "</ul>";
+  }
+  body_ += "</div>\n";
+}
+
+void HtmlDocument::heading(const std::string& text) {
+  body_ += "<h2>" + html_escape(text) + "</h2>\n";
+}
+
+void HtmlDocument::paragraph(const std::string& text) {
+  body_ += "<p>" + html_escape(text) + "</p>\n";
+}
+
+void HtmlDocument::table(const ReportTable& t) { body_ += html_table(t); }
+
+void HtmlDocument::preformatted(const std::string& text, const std::string& summary) {
+  body_ += "<details><summary>" + html_escape(summary) + "</summary><pre>" + html_escape(text) +
+           "</pre></details>\n";
+}
+
+void HtmlDocument::image(const std::string& bytes, const std::string& mime,
+                         const std::string& caption) {
+  body_ += "<figure><img alt=\"" + html_escape(caption) + "\" src=\"data:" + mime + ";base64," +
+           base64(bytes) + "\"><figcaption>" + html_escape(caption) + "</figcaption></figure>\n";
+}
+
+std::string HtmlDocument::str() const {
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>" +
+         html_escape(title_) + "</title><style>" + kStyle + "</style></head><body>\n<h1>" +
+         html_escape(title_) + "</h1>\n" + body_ + "</body></html>\n";
+}
+
+std::vector<std::string> design_verdict_reasons(const DesignJob& job) {
+  std::vector<std::string> reasons;
+  if (!job.flight_error.empty())
+    reasons.push_back("The 6DOF flight of the design failed: " + job.flight_error);
+  std::vector<std::string> active;
+  long passed = 0;
+  for (const RequirementCheck& k : job.checks) {
+    if (!k.ok) {
+      reasons.push_back(k.requirement + ": " + with_unit(k.value, k.unit) + " against " +
+                        k.limit_text + (k.unit.empty() ? "" : " " + k.unit) + ", violated by " +
+                        with_unit(-k.margin, k.unit) + " (2DOF at the design)");
+    } else {
+      ++passed;
+      if (k.active) active.push_back(k.requirement);
+    }
+  }
+  if (!job.checks.empty() && passed == static_cast<long>(job.checks.size())) {
+    reasons.push_back("All " + std::to_string(passed) +
+                      " requirements are met by the 2DOF flight at the design.");
+  }
+  if (!active.empty()) {
+    std::string a = "At their limits (the design is sized by them):";
+    for (const std::string& n : active) a += " " + n + ";";
+    reasons.push_back(a);
+  }
+  if (job.flight_error.empty() && job.flight_6dof.flight.apogee != 0.0) {
+    const RequirementsConfig& r = job.design.requirements;
+    const double miss = job.flight_6dof.flight.apogee - r.apogee;
+    reasons.push_back("6DOF apogee " + fixed("%.1f", job.flight_6dof.flight.apogee) + " m, " +
+                      fixed("%+.1f", miss) + " m from the " + fixed("%.1f", r.apogee) +
+                      " m target (band +- " + fixed("%.1f", r.apogee_tolerance) + " m): " +
+                      (std::abs(miss) <= r.apogee_tolerance ? "inside" : "OUTSIDE") + " the band.");
+  }
+  if (!job.at_bounds.empty()) {
+    std::string b = "The search reached its bounds:";
+    for (const std::string& n : job.at_bounds) b += " " + n + ";";
+    reasons.push_back(b + " widening them may let the design do better.");
+  }
+  if (job.mc.samples > 0 && !job.mc.probabilities.empty()) {
+    const RequirementProbability& all = job.mc.probabilities.back();
+    reasons.push_back("Monte Carlo robustness check: " + all.name + " in " +
+                      fixed("%.1f", 100 * all.probability.estimate) + " % of " +
+                      std::to_string(job.mc.samples) + " samples (95 % interval " +
+                      fixed("%.1f", 100 * all.probability.low) + " to " +
+                      fixed("%.1f", 100 * all.probability.high) + " %); " +
+                      std::to_string(job.mc.failed) + " samples failed.");
+  }
+  return reasons;
+}
+
+ReportTable requirements_table(const DesignJob& job) {
+  ReportTable t;
+  t.id = "requirements";
+  t.header = {"requirement", "value", "required", "margin", "result"};
+  t.caption = "at the design, 2DOF flight; the margin is > 0 inside the requirement";
+  for (const RequirementCheck& k : job.checks) {
+    t.rows.push_back({k.requirement, with_unit(k.value, k.unit),
+                      k.limit_text + (k.unit.empty() ? "" : " " + k.unit),
+                      with_unit(k.margin, k.unit, "%+.3f"),
+                      k.ok ? (k.active ? "pass (at its limit)" : "pass") : "FAIL"});
+    t.row_classes.push_back(k.ok ? "pass" : "fail");
+  }
+  return t;
+}
+
+ReportTable design_variables_table(const DesignJob& job) {
+  const DesignEvaluation& e = job.evaluation;
+  const FinConfig& fins = job.design.rocket.fins;
+  const auto note = [&](const std::string& name) {
+    if (std::find(job.free_names.begin(), job.free_names.end(), name) == job.free_names.end())
+      return std::string("fixed");
+    for (const std::string& b : job.at_bounds) {
+      if (b.rfind(name + " ", 0) == 0) return "free, " + b.substr(name.size() + 1);
+    }
+    return std::string("free");
+  };
+  ReportTable t;
+  t.id = "design-variables";
+  t.header = {"quantity", "value", "unit", "optimizer"};
+  t.rows = {{"total impulse", fixed("%.1f", e.point.impulse), "N s", note("impulse")},
+            {"average thrust", fixed("%.1f", e.thrust), "N", "from the motor"},
+            {"burn time", fixed("%.3f", e.burn_time), "s", "from the motor"},
+            {"propellant mass", fixed("%.3f", e.propellant_mass), "kg", "from the motor"},
+            {"empty mass", fixed("%.3f", e.point.empty_mass), "kg", note("empty_mass")},
+            {"lift-off mass", fixed("%.3f", e.liftoff_mass), "kg", "empty + propellant"},
+            {"fin size D", fixed("%.4f", e.point.fin_size), "m", note("fin_size")},
+            {"fin root chord", fixed("%.4f", fins.root_chord), "m", "from D"},
+            {"fin tip chord", fixed("%.4f", fins.tip_chord), "m", "from D"},
+            {"fin span", fixed("%.4f", fins.span), "m", "from D"},
+            {"fin sweep length", fixed("%.4f", fins.sweep_length), "m", "from D"},
+            {"fin count", std::to_string(fins.count), "", "fixed"}};
+  return t;
+}
+
+ReportTable flight_comparison_table(const FlightResult& a, const Flight6DResult& six) {
+  const FlightResult& b = six.flight;
+  ReportTable t;
+  t.id = "flight-comparison";
+  t.header = {"quantity", "2DOF", "6DOF", "6DOF - 2DOF"};
+  const struct {
+    const char* name;
+    double x, y;
+  } rows[] = {
+      {"apogee [m]", a.apogee, b.apogee},
+      {"time to apogee [s]", a.apogee_time, b.apogee_time},
+      {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
+      {"max speed [m/s]", a.max_speed, b.max_speed},
+      {"max Mach", a.max_mach, b.max_mach},
+      {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
+      {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
+      {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
+      {"static margin at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
+      {"static margin at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
+  for (const auto& r : rows) {
+    t.rows.push_back({r.name, fixed("%.3f", r.x), fixed("%.3f", r.y), fixed("%+.3f", r.y - r.x)});
+  }
+  t.rows.push_back({"cross-range at apogee [m]", "-", fixed("%.3f", six.apogee_crossrange), "-"});
+  t.rows.push_back(
+      {"max angle of attack [deg]", "-", fixed("%.3f", rad_to_deg(six.max_alpha)), "-"});
+  return t;
+}
+
+ReportTable mc_probability_table(const McSummary& m) {
+  ReportTable t;
+  t.id = "mc-probabilities";
+  t.header = {"requirement", "met in", "probability", "95 % Wilson interval"};
+  t.caption = "failed samples count as not met";
+  for (const RequirementProbability& p : m.probabilities) {
+    t.rows.push_back({p.name, std::to_string(p.met) + " of " + std::to_string(m.samples),
+                      fixed("%.2f %%", 100 * p.probability.estimate),
+                      fixed("%.2f", 100 * p.probability.low) + " to " +
+                          fixed("%.2f %%", 100 * p.probability.high)});
+  }
+  return t;
+}
+
+ReportTable mc_statistics_table(const McSummary& m) {
+  ReportTable t;
+  t.id = "mc-statistics";
+  t.header = {"output", "unit", "mean", "sd", "min", "1 %", "50 %", "99 %", "max"};
+  t.caption = "over the " + std::to_string(m.samples - m.failed) + " successful samples";
+  for (int k = 0; k < kMcOutputCount; ++k) {
+    const McOutputInfo& info = mc_outputs()[k];
+    const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
+    std::vector<std::string> row{info.label, info.unit};
+    for (double v : {s.mean, s.sd, s.min, s.p1, s.p50, s.p99, s.max})
+      row.push_back(fixed(std::abs(v) >= 1000 ? "%.1f" : "%.3f", v));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+ReportTable timing_table(const DesignJob& job) {
+  ReportTable t;
+  t.id = "timings";
+  t.header = {"stage", "time [s]", "share"};
+  double total = 0.0;
+  for (const auto& [name, s] : job.stages) total += s;
+  for (const auto& [name, s] : job.stages) {
+    t.rows.push_back({name, fixed("%.2f", s), fixed("%.1f %%", 100 * s / total)});
+  }
+  t.rows.push_back({"total", fixed("%.2f", total), "100.0 %"});
+  return t;
+}
+
+}  // namespace caliber
