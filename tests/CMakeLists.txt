@@ -26,6 +26,7 @@ add_executable(caliber_tests
   test_ork.cpp
   test_outputs.cpp
   test_report.cpp
+  test_report_html.cpp
   test_schema.cpp
   test_turbulence.cpp
   test_units.cpp)
