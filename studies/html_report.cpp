@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "lib/core/numbers.hpp"
 #include "lib/core/units.hpp"
@@ -97,18 +98,20 @@ std::string markdown_table(const ReportTable& t) {
     }
     return out;
   };
-  std::string s = "|";
-  for (const std::string& h : t.header) s += " " + cell(h) + " |";
-  s += "\n|";
-  for (std::size_t i = 0; i < t.header.size(); ++i) s += i == 0 ? " :--- |" : " ---: |";
-  s += "\n";
+  std::ostringstream s;
+  s << "|";
+  for (const std::string& h : t.header) s << " " << cell(h) << " |";
+  s << "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) s << (i == 0 ? " :--- |" : " ---: |");
+  s << "\n";
   for (const auto& row : t.rows) {
-    s += "|";
-    for (const std::string& c : row) s += " " + cell(c) + " |";
-    s += "\n";
+    s << "|";
+    for (const std::string& c : row) s << " " << cell(c) << " |";
+    s << "\n";
   }
-  if (!t.caption.empty()) s += "\n*" + cell(t.caption) + "*\n";
-  return s + "\n";
+  if (!t.caption.empty()) s << "\n*" << cell(t.caption) << "*\n";
+  s << "\n";
+  return s.str();
 }
 
 void HtmlDocument::verdict(bool pass, const std::string& headline,
