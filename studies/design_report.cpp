@@ -357,34 +357,6 @@ std::pair<double, double> liftoff_burnout_mach(const Flight6DOutput& six) {
 
 }  // namespace
 
-std::string format_flight_comparison(const FlightResult& a, const Flight6DResult& six) {
-  const FlightResult& b = six.flight;
-  std::ostringstream cmp;
-  cmp << "quantity                    2DOF        6DOF\n";
-  const struct {
-    const char* name;
-    double x, y;
-  } rows[] = {{"apogee [m]", a.apogee, b.apogee},
-              {"time to apogee [s]", a.apogee_time, b.apogee_time},
-              {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
-              {"max speed [m/s]", a.max_speed, b.max_speed},
-              {"max Mach", a.max_mach, b.max_mach},
-              {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
-              {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
-              {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
-              {"SM at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
-              {"SM at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
-  for (const auto& r : rows) {
-    std::string n = r.name;
-    n.resize(26, ' ');
-    cmp << n << fixed("%10.3f", r.x) << "  " << fixed("%10.3f", r.y) << "\n";
-  }
-  cmp << "cross-range at apogee [m]       -      " << fixed("%10.3f", six.apogee_crossrange) << "\n"
-      << "max angle of attack [deg]       -      " << fixed("%10.3f", rad_to_deg(six.max_alpha))
-      << "\n";
-  return cmp.str();
-}
-
 MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
   MonteCarloConfig study = default_robustness_study(design);
   if (loaded.monte_carlo) {

@@ -62,9 +62,6 @@ MonteCarloConfig default_robustness_study(const Config& design);
 /// and monte_carlo.seed from the design file or --set).
 MonteCarloConfig design_job_study(const Config& loaded, const Config& design);
 
-/// The 2DOF and 6DOF summaries of one design side by side (the report's comparison table).
-std::string format_flight_comparison(const FlightResult& two_dof, const Flight6DResult& six_dof);
-
 /// SVG side view of the rocket (nose profile, body, fins) with the CG (loaded and empty) and
 /// the CP (alpha 0, Mach 0.3) marked.
 std::string rocket_profile_svg(const Config& config);
