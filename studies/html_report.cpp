@@ -281,7 +281,8 @@ ReportTable mc_probability_table(const McSummary& m) {
   ReportTable t;
   t.id = "mc-probabilities";
   t.header = {"requirement", "met in", "probability", "95 % Wilson interval"};
-  t.caption = "failed samples count as not met";
+  t.caption = "Monte Carlo robustness check, " + std::to_string(m.samples) +
+              " samples: failed samples count as not met";
   for (const RequirementProbability& p : m.probabilities) {
     t.rows.push_back({p.name, std::to_string(p.met) + " of " + std::to_string(m.samples),
                       fixed("%.2f %%", 100 * p.probability.estimate),
