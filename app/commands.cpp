@@ -10,6 +10,7 @@
 #include "studies/aero_study.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
+#include "studies/landing_output.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
 #include "studies/response.hpp"
@@ -47,10 +48,19 @@ int run_sim(const SimOptions& options) {
     write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(config));
     write_text_file(dir / "summary.json", sim_summary_json(study));
     write_text_file(dir / "trajectory.csv", sim_trajectory_csv(study));
-    if (!options.json) {
-      write_stdout("wrote " + dir.string() +
-                   "/{summary.json,trajectory.csv,config.resolved.yaml}\n");
+    std::string written = "summary.json,trajectory.csv,config.resolved.yaml";
+    if (!study.descent_track.empty()) {
+      write_text_file(dir / "descent.csv", descent_csv(study.descent_track));
+      written += ",descent.csv";
     }
+    if (config.site.latitude) {
+      // The nominal flight on a map: the ascent and the descent in the launch frame.
+      write_text_file(
+          dir / "flight.kml",
+          kml_document(flight_kml_scene(config, sim_ascent_path(study), study.descent_track)));
+      written += ",flight.kml";
+    }
+    if (!options.json) write_stdout("wrote " + dir.string() + "/{" + written + "}\n");
   }
   return 0;
 }

@@ -78,6 +78,10 @@ const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
       {"static_margin_min_cal", "static margin, minimum", "cal", 1.0},
       {"static_margin_max_cal", "static margin, maximum", "cal", 1.0},
       {"max_alpha_deg", "max angle of attack", "deg", 180.0 / kPi},
+      {"landing_downrange_m", "landing point along the rail direction", "m", 1.0},
+      {"landing_crossrange_m", "landing point right of the rail direction", "m", 1.0},
+      {"landing_time_s", "time of landing", "s", 1.0},
+      {"landing_descent_rate_mps", "descent rate at landing", "m/s", 1.0},
   }};
   return outputs;
 }
@@ -90,6 +94,10 @@ MonteCarloRunner::MonteCarloRunner(const Config& design, const MonteCarloConfig&
   options6_ = Flight6DOptions::from_config(sim.simulation);
   options2_ = Flight2DOptions::from_config(sim.simulation);
   const bool six = study.model == FlightModel::rigid_body_6dof;
+  if (design.wind.turbulence) {
+    turbulence_ = std::make_shared<const TurbulenceModel>(
+        design.wind.turbulence->settings(design.site.altitude));
+  }
   // The sampled paths, found once in the schema: a plain number is set through its address in
   // each sample's configuration; the motor's values rebuild the motor (see draw()).
   Config probe = design_;
@@ -236,15 +244,35 @@ Config MonteCarloRunner::sample_config(std::size_t index, std::vector<double>& i
   return scratch.config;
 }
 
-RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c,
-                                                const std::array<double, 6>& aero) const {
+std::shared_ptr<const WindModel> MonteCarloRunner::sample_wind(
+    const Config& c, std::optional<std::size_t> index) const {
+  std::shared_ptr<const WindModel> w = c.wind_model();
+  if (turbulence_ && index) w = turbulence_->realize(std::move(w), study_.seed, *index);
+  return w;
+}
+
+namespace {
+
+// The sample's recovery: the body's drag follows a sampled C_D (the build-up's stays).
+std::shared_ptr<const RecoverySystem> sample_recovery(const Config& c,
+                                                      const RecoverySystem* nominal) {
+  std::shared_ptr<const DragCurve> body = c.aero.drag_source == DragSource::build_up && nominal
+                                              ? nominal->body.curve
+                                              : std::make_shared<const DragCurve>(c.aero.drag);
+  return recovery_from_config(c, std::move(body));
+}
+
+}  // namespace
+
+RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c, const std::array<double, 6>& aero,
+                                                std::optional<std::size_t> index) const {
   RigidBodyVehicle v = nominal6_;
   v.motor = c.motor;
   v.mass = c.mass_model();
   v.stability.set_mass(v.mass);
-  v.wind = c.wind.speed != 0.0 ? std::make_shared<const ConstantWind>(c.wind.speed, c.wind.heading)
-                               : nullptr;
+  v.wind = sample_wind(c, index);
   v.launch = LaunchConditions::from_config(c);
+  v.recovery = sample_recovery(c, nominal6_.recovery.get());
   v.aero_factor = aero;
   // The computed tables carry the design's constant C_D as C_A at every point, with no power-on
   // reduction and no C_A_q (SemiEmpiricalAero::tables): the ratio on C_X is the sampled C_D.
@@ -252,15 +280,17 @@ RigidBodyVehicle MonteCarloRunner::vehicle_6dof(const Config& c,
   return v;
 }
 
-PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c,
-                                                const std::array<double, 6>& aero) const {
+PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c, const std::array<double, 6>& aero,
+                                                std::optional<std::size_t> index) const {
   PointMassVehicle v = nominal2_;
   v.motor = c.motor;
   v.mass = c.mass_model();
   v.drag = scaled(cd_sampled_ ? c.aero.drag : nominal2_.drag, aero[0]);
   v.stability.set_mass(v.mass);
-  v.crosswind = std::abs(c.wind.speed * std::sin(c.wind.heading));
+  v.wind = sample_wind(c, index);
+  v.crosswind = rail_crosswind(v.wind.get(), c.rail_top_height());
   v.launch = LaunchConditions::from_config(c);
+  v.recovery = sample_recovery(c, nominal2_.recovery.get());
   return v;
 }
 
@@ -277,8 +307,10 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
     std::array<double, 6> aero;
     draw(index, scratch, s.inputs, aero);
     const Config& c = scratch.config;
+    std::optional<DescentResult> descent;
     if (study_.model == FlightModel::rigid_body_6dof) {
-      const Flight6DResult r = fly_6dof(vehicle_6dof(c, aero), options6_).result;
+      const Flight6DResult r = fly_6dof(vehicle_6dof(c, aero, index), options6_).result;
+      descent = r.descent;
       const FlightResult& f = r.flight;
       s.outputs = {f.apogee,
                    f.apogee_time,
@@ -301,7 +333,9 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
         return s;
       }
     } else {
-      const FlightResult f = fly_2dof(vehicle_2dof(c, aero), options2_).result;
+      const Flight2DOutput out = fly_2dof(vehicle_2dof(c, aero, index), options2_);
+      const FlightResult& f = out.result;
+      descent = out.descent;
       s.outputs = {f.apogee,
                    f.apogee_time,
                    f.max_speed,
@@ -316,8 +350,16 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
                    f.static_margin_max,
                    f.rail_exit_alpha};
     }
-    for (double x : s.outputs) {
-      if (!std::isfinite(x)) {
+    for (int k = kFirstLandingOutput; k < kMcOutputCount; ++k) s.outputs[k] = NAN;
+    if (descent) {
+      s.outputs[kLandingDownrange] = descent->landing_point.x();
+      s.outputs[kLandingCrossrange] = descent->landing_point.y();
+      s.outputs[kLandingTime] = descent->landing_time;
+      s.outputs[kLandingDescentRate] = descent->landing_descent_rate;
+    }
+    for (int k = 0; k < kMcOutputCount; ++k) {
+      if (k >= kFirstLandingOutput && !descent) continue;  // not flown to landing
+      if (!std::isfinite(s.outputs[k])) {
         s.reason = "the flight produced a non-finite result";
         return s;
       }

@@ -6,9 +6,11 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "lib/environment/turbulence.hpp"
 #include "lib/io/config.hpp"
 #include "sim/flight2d.hpp"
 #include "sim/flight6d.hpp"
@@ -30,8 +32,16 @@ enum McOutput : int {
   kMarginMin,
   kMarginMax,
   kMaxAlpha,
+  // The landing (simulation.to_landing; NaN otherwise): launch-frame point, time since
+  // ignition, the downward speed at impact.
+  kLandingDownrange,
+  kLandingCrossrange,
+  kLandingTime,
+  kLandingDescentRate,
   kMcOutputCount
 };
+/// The first of the outputs that exist only for flights to landing.
+inline constexpr int kFirstLandingOutput = kLandingDownrange;
 
 struct McOutputInfo {
   const char* column;  ///< CSV column, unit suffixed ("apogee_m")
@@ -73,14 +83,21 @@ class MonteCarloRunner {
   /// The 6DOF vehicle of a sample configuration: its mass properties, wind and launch, the
   /// aerodynamic error factors on C_X..C_n, and a sampled C_D as the axial force (the tables'
   /// C_A is the design's constant C_D, so the factor C_D / C_D,design on C_X gives exactly the
-  /// sampled C_D).
-  RigidBodyVehicle vehicle_6dof(const Config& sample, const std::array<double, 6>& aero) const;
+  /// sampled C_D). With the sample's index its wind carries the sample's turbulence
+  /// (wind.turbulence); without it, the mean wind.
+  RigidBodyVehicle vehicle_6dof(const Config& sample, const std::array<double, 6>& aero,
+                                std::optional<std::size_t> index = std::nullopt) const;
   /// The 2DOF vehicle of a sample configuration: its mass, drag, wind and launch. Of the
   /// aerodynamic error only C_X's factor applies (a point mass has no other coefficient): the
-  /// drag curve is scaled by it.
-  PointMassVehicle vehicle_2dof(const Config& sample, const std::array<double, 6>& aero) const;
+  /// drag curve is scaled by it. The index as for vehicle_6dof.
+  PointMassVehicle vehicle_2dof(const Config& sample, const std::array<double, 6>& aero,
+                                std::optional<std::size_t> index = std::nullopt) const;
   Flight6DOptions options_6dof() const { return options6_; }
   Flight2DOptions options_2dof() const { return options2_; }
+  /// The wind of a sample configuration: its mean wind plus, with an index and
+  /// wind.turbulence, the field of that sample (seeded by the study's seed and the index).
+  std::shared_ptr<const WindModel> sample_wind(const Config& sample,
+                                               std::optional<std::size_t> index) const;
 
   /// Flies the given sample indices on `threads` OpenMP threads (0: all), calling
   /// `on_done` (serialised) as each finishes. Results come back in the order of `indices`.
@@ -122,7 +139,8 @@ class MonteCarloRunner {
   PointMassVehicle nominal2_;
   Flight6DOptions options6_;
   Flight2DOptions options2_;
-  std::vector<Sampled> sampled_;  ///< in the order of study_.parameters
+  std::shared_ptr<const TurbulenceModel> turbulence_;  ///< built once per run (wind.turbulence)
+  std::vector<Sampled> sampled_;                       ///< in the order of study_.parameters
   bool cd_sampled_ = false;
   std::vector<std::string> input_names_, input_units_;
   std::vector<double> input_factors_;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "lib/io/config.hpp"
+#include "sim/landing.hpp"
 #include "sim/monte_carlo.hpp"
 #include "sim/statistics.hpp"  // Probability, wilson_interval
 
@@ -81,6 +82,10 @@ struct McSummary {
   /// 101 (downrange, cross-range) points [m]; empty with fewer than 3 successful samples.
   std::vector<std::vector<std::array<double, 2>>> ellipses;
   std::array<Histogram, kMcOutputCount> histograms;  ///< 40 bins each
+  /// Landing points (downrange, cross-range) [m] of the successful samples flown to landing,
+  /// in index order, and their dispersion (with three points or more).
+  std::vector<Eigen::Vector2d> landing_points;
+  std::optional<LandingDispersion> landing;
 };
 
 /// The statistics of samples of `study` on `design` (their inputs named `input_names`).
@@ -144,7 +149,8 @@ struct McRun {
 
 /// The same for a design and study already loaded (the study's nominal changes applied).
 /// Writes samples.csv, summary.csv, summary.json, ellipses.csv, hist_<output>.csv,
-/// config.resolved.yaml and, with gnuplot, mc.gp and its plots.
+/// config.resolved.yaml, for a study flown to landing at a site with a position landing.kml,
+/// and with gnuplot, mc.gp and its plots.
 McRun run_monte_carlo_run(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,

@@ -1,6 +1,8 @@
 #pragma once
 // `caliber sim`: one flight of the design, 2DOF or 6DOF, computed into a result struct and
-// rendered as a table, JSON or a trajectory CSV.
+// rendered as a table, JSON or a trajectory CSV; flown to landing, with its descent.
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ struct SimStudy {
   std::vector<OutputRow> rows;
   std::vector<TrajectorySample> trajectory_2dof;    ///< when recorded (2DOF)
   std::vector<Trajectory6DSample> trajectory_6dof;  ///< when recorded (6DOF)
+  std::optional<DescentResult> descent;             ///< simulation.to_landing
+  std::vector<DescentSample> descent_track;         ///< when recorded, to landing
+  std::string notes;  ///< where the flight went beyond its measured weather data (or empty)
 };
 
 /// Flies the configured model with the configured integrator; `no_damping` drops the 6DOF's
@@ -31,5 +36,7 @@ std::string format_sim_text(const SimStudy& study);
 std::string sim_summary_json(const SimStudy& study);
 /// The recorded trajectory as CSV (the 2DOF's or the 6DOF's columns).
 std::string sim_trajectory_csv(const SimStudy& study);
+/// The recorded ascent's points in the launch frame (m, z down), for a map.
+std::vector<Eigen::Vector3d> sim_ascent_path(const SimStudy& study);
 
 }  // namespace caliber

@@ -324,12 +324,13 @@ TEST_CASE("A malformed samples.csv on --resume is reported with file, line and c
         run_monte_carlo(design, mc, resume, dir),
         file.string() + ":3:" + column + ": expected a number (motor.thrust_N), got '" + bad + "'");
   }
-  // A row that lost fields in the middle of the file (not the cut last line).
+  // A row that lost fields in the middle of the file (not the cut last line). The header's
+  // 21 columns: index, status, reason, one input and the 17 outputs (4 of them the landing's).
   std::ofstream(file, std::ios::binary) << lines[0] << "\n"
                                         << "1,ok,\"\",1600\n"
                                         << lines[3] << "\n";
   CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
-                    Catch::StartsWith(file.string() + ":2: expected 17 fields (the columns of the "
+                    Catch::StartsWith(file.string() + ":2: expected 21 fields (the columns of the "
                                                       "header), got 4"));
   // A status that is neither ok nor failed.
   std::string unknown = good;
