@@ -10,6 +10,8 @@
 #include "lib/io/config_schema.hpp"
 #include "optimize/verdict.hpp"
 #include "sim/flight6d.hpp"
+#include "studies/design_study.hpp"
+#include "studies/mc_study.hpp"
 
 namespace caliber {
 
@@ -31,6 +33,12 @@ struct DesignJob {
   FlightResult flight_2dof;
   Flight6DResult flight_6dof;
   std::vector<std::pair<std::string, double>> stages;  ///< name, [s]
+  DesignEvaluation evaluation;                         ///< the design variables and the 2DOF flight
+  std::vector<std::string> free_names;                 ///< the optimizer's free variables
+  std::vector<std::string> at_bounds;                  ///< "impulse at its lower bound", ...
+  /// Mach of the 6DOF flight at rail exit and at burnout: where the CP is drawn (0: not flown).
+  double liftoff_mach = 0.0, burnout_mach = 0.0;
+  McSummary mc;  ///< the Monte Carlo robustness check's statistics
 };
 
 /// The report's verdict: one sentence, then each failed check on its own line.
@@ -58,12 +66,13 @@ MonteCarloConfig default_robustness_study(const Config& design);
 /// and monte_carlo.seed from the design file or --set).
 MonteCarloConfig design_job_study(const Config& loaded, const Config& design);
 
-/// The 2DOF and 6DOF summaries of one design side by side (the report's comparison table).
-std::string format_flight_comparison(const FlightResult& two_dof, const Flight6DResult& six_dof);
-
 /// SVG side view of the rocket (nose profile, body, fins) with the CG (loaded and empty) and
 /// the CP (alpha 0, Mach 0.3) marked.
 std::string rocket_profile_svg(const Config& config);
+
+/// The same drawing with the CG and the CP (alpha 0) at lift-off (loaded CG, `liftoff_mach`)
+/// and at burnout (empty CG, `burnout_mach`), and the static margins they give.
+std::string rocket_profile_svg(const Config& config, double liftoff_mach, double burnout_mach);
 
 /// Base64 (RFC 4648) of bytes, for images embedded in the HTML report.
 std::string base64(const std::string& bytes);

@@ -31,6 +31,7 @@ add_executable(caliber_tests
   test_outputs.cpp
   test_real_flights.cpp
   test_report.cpp
+  test_report_html.cpp
   test_rocket_config.cpp
   test_requirements.cpp
   test_schema.cpp
