@@ -8,6 +8,7 @@
 #include "lib/io/config_schema.hpp"
 #include "lib/io/output_file.hpp"
 #include "studies/aero_study.hpp"
+#include "studies/catalog_study.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
 #include "studies/mc_study.hpp"
@@ -60,11 +61,22 @@ int run_optimize_command(const OptimizeOptions& options) {
   if (!options.objective.empty())
     overrides.push_back({"optimization.objective", options.objective});
   if (!options.solver.empty()) overrides.push_back({"optimization.solver", options.solver});
-  const Config config = source_of(options.design).load(overrides);
+  if (options.top > 0) overrides.push_back({"motor.catalog.top", std::to_string(options.top)});
+  Config config = source_of(options.design).load(overrides);
   const std::string dir = options.design.out.empty() ? "caliber-out/optimize" : options.design.out;
+  std::string selection;
+  if (config.motor_spec.catalog) {
+    const CatalogStudy catalog = run_catalog_study(config, 0, dir);
+    selection = format_catalog_text(catalog) + "wrote " + dir + "/catalog_ranking.csv\n\n";
+    if (!catalog.best()) {
+      write_stdout(selection);
+      return 1;
+    }
+    config = with_catalog_motor(config, catalog.best()->motor);
+  }
   const OptimizeOutcome outcome =
       run_optimize_study(config, !options.no_verify, options.stats, dir);
-  write_stdout(outcome.text);
+  write_stdout(selection + outcome.text);
   return outcome.feasible ? 0 : 1;
 }
 
@@ -108,9 +120,11 @@ int run_mc_command(const McOptions& options) {
   return 0;
 }
 
-int run_design_command(const DesignOptions& options, int threads) {
+int run_design_command(const DesignOptions& options, int threads, int top) {
   const std::string dir = options.out.empty() ? "caliber-out/design" : options.out;
-  write_stdout(run_design_job(source_of(options), overrides_of(options), dir, threads).text);
+  std::vector<Override> overrides = overrides_of(options);
+  if (top > 0) overrides.push_back({"motor.catalog.top", std::to_string(top)});
+  write_stdout(run_design_job(source_of(options), overrides, dir, threads).text);
   return 0;  // the report is written; its verdict says whether the design meets the requirements
 }
 

@@ -40,6 +40,7 @@ struct OptimizeOptions {
   DesignOptions design;
   std::string objective, solver;
   bool no_verify = false, stats = false;
+  int top = 0;  ///< --top N: choose from the motor catalog (0: as the design file says)
 };
 
 struct DeriveOptions {
@@ -59,7 +60,7 @@ struct McOptions {
 };
 
 int run_sim(const SimOptions& options);
-int run_design_command(const DesignOptions& options, int threads);
+int run_design_command(const DesignOptions& options, int threads, int top);
 int run_mc_command(const McOptions& options);
 int run_optimize_command(const OptimizeOptions& options);
 int run_derive_command(const DeriveOptions& options);

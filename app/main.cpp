@@ -46,8 +46,15 @@ int run(int argc, char** argv) {
       "the main job: derive requirements, optimize (2DOF), verify (6DOF), Monte Carlo, report");
   add_design_options(design_cmd, design);
   design_cmd
-      ->add_option("--threads", design_threads, "OpenMP threads of the Monte Carlo (default: all)")
+      ->add_option("--threads", design_threads,
+                   "OpenMP threads of the Monte Carlo and the catalog search (default: all)")
       ->check(CLI::Range(0, 1024));
+  int design_top = 0;
+  design_cmd
+      ->add_option("--top", design_top,
+                   "choose the motor from the catalog (motor.catalog; the shipped one unless the "
+                   "file names a folder) and check the best N with the 6DOF")
+      ->check(CLI::Range(1, 100));
 
   caliber::cli::SimOptions sim;
   CLI::App* sim_cmd = app.add_subcommand("sim", "fly the design once and print the flight summary");
@@ -112,6 +119,11 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember(solvers.word_list()));
   optimize_cmd->add_flag("--no-verify", optimize.no_verify, "skip the 6DOF verification loop");
   optimize_cmd->add_flag("--stats", optimize.stats, "print evaluation counts and wall time");
+  optimize_cmd
+      ->add_option("--top", optimize.top,
+                   "choose the motor from the catalog (motor.catalog; the shipped one unless the "
+                   "file names a folder) and check the best N with the 6DOF")
+      ->check(CLI::Range(1, 100));
 
   caliber::cli::DeriveOptions derive;
   CLI::App* derive_cmd = app.add_subcommand(
@@ -173,7 +185,7 @@ int run(int argc, char** argv) {
   }
 
   try {
-    if (*design_cmd) return caliber::cli::run_design_command(design, design_threads);
+    if (*design_cmd) return caliber::cli::run_design_command(design, design_threads, design_top);
     if (*sim_cmd) return caliber::cli::run_sim(sim);
     if (*sweep_cmd) return caliber::cli::run_sweep_command(sweep);
     if (*aero_cmd) return caliber::cli::run_aero_command(aero);

@@ -14,6 +14,7 @@
 #include "sim/flight2d.hpp"
 #include "sim/flight6d.hpp"
 #include "studies/aero_study.hpp"
+#include "studies/catalog_study.hpp"
 #include "studies/design_study.hpp"
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
@@ -352,6 +353,10 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
   report.svg(rocket_profile_svg(job.design), "profile.svg",
              "side view with the CG (loaded, empty) and the CP at Mach 0.3");
   report.preformatted(job.optimize_text);
+  if (!job.catalog_text.empty()) {
+    report.heading("Motor selection from the catalog");
+    report.preformatted(job.catalog_text);
+  }
   report.heading("Requirement map");
   report.image("derive/requirement_map.png",
                "apogee over total impulse x empty mass, the band in red");
@@ -391,7 +396,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
                                const fs::path& dir, int threads) {
   using clock = std::chrono::steady_clock;
   make_output_dir(dir);
-  const Config c = source.load(overrides);
+  Config c = source.load(overrides);
   DesignJob job;
   job.name = c.name;
   auto timed = [&](const std::string& name, auto&& f) {
@@ -400,6 +405,19 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     job.stages.push_back({name, std::chrono::duration<double>(clock::now() - t0).count()});
     return r;
   };
+  if (c.motor_spec.catalog) {
+    // A commercial motor to choose: the rest of the job runs on the best one, as it is.
+    const CatalogStudy catalog = timed("motor selection from the catalog", [&] {
+      return run_catalog_study(c, threads, dir / "catalog");
+    });
+    job.catalog_text = format_catalog_text(catalog);
+    if (!catalog.best()) {
+      DesignJobResult none;
+      none.text = "caliber design: " + job.name + "\n" + job.catalog_text;
+      return none;
+    }
+    c = with_catalog_motor(c, catalog.best()->motor);
+  }
   job.derive_text = timed("requirement derivation (2DOF map)",
                           [&] { return run_derive_study(c, 15, 15, dir / "derive"); });
   const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
@@ -433,8 +451,9 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   DesignJobResult result;
   result.meets_requirements = job.feasible;
   result.text = "caliber design: " + job.name + "\n" + design_verdict(job) + "\n\n" +
-                job.optimize_text + "\n" + design_timing_text(job) + "wrote " +
-                (dir / "report.html").string() + " and " + (dir / "report.md").string() + "\n";
+                (job.catalog_text.empty() ? "" : job.catalog_text + "\n") + job.optimize_text +
+                "\n" + design_timing_text(job) + "wrote " + (dir / "report.html").string() +
+                " and " + (dir / "report.md").string() + "\n";
   return result;
 }
 

@@ -22,7 +22,8 @@ struct DesignJobResult {
 struct DesignJob {
   std::string name;  ///< the design's name
   bool feasible = false;
-  Config design;  ///< the optimized design
+  Config design;             ///< the optimized design
+  std::string catalog_text;  ///< the motor selection (a design with motor.catalog), else empty
   std::string derive_text, optimize_text, fins_text, mc_text;
   std::string flight_error;  ///< why the 6DOF or 2DOF flight of the design failed (else empty)
   FlightResult flight_2dof;

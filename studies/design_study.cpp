@@ -5,6 +5,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/io/csv.hpp"
+#include "studies/catalog_study.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
 
@@ -232,7 +233,16 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << f("%.3f", sol.seconds) << " s\n";
   out << "  free variables:";
   for (const auto& n : s.free_names) out << " " << n;
-  out << "\n\ndesign\n"
+  const MotorConfig& motor = s.design.motor_spec;
+  const std::string motor_file = std::filesystem::path(motor.file).filename().string();
+  out << "\n\ndesign\n  motor                " << [&]() -> std::string {
+    if (motor.file.empty()) return "constant thrust, to be designed (impulse a variable)";
+    if (motor.scaling == MotorScaling::fixed) {
+      return motor_file + " as it is (a motor from a file is never rescaled; scaling: fixed)";
+    }
+    return "the curve of " + motor_file + ", to be designed: scaled in " +
+           (motor.scaling == MotorScaling::time ? "time" : "thrust");
+  }() << "\n"
       << "  total impulse        " << f("%10.1f", e.point.impulse) << " N s\n"
       << "  average thrust       " << f("%10.1f", e.thrust) << " N\n"
       << "  burn time            " << f("%10.3f", e.burn_time) << " s\n"
@@ -302,8 +312,13 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
   const OptimizeStudy s = compute_optimize_study(c, verify);
   write_text_file(dir / "design.yaml", resolved_config_yaml(s.design));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  return {s.feasible, format_optimize_text(s, stats) + "wrote " + (dir / "design.yaml").string() +
-                          " (takes caliber sim and caliber mc)\n"};
+  // A motor to be designed: what a team could buy instead.
+  const std::string closest =
+      c.motor_spec.designable()
+          ? closest_catalog_motors_text(s.evaluation.point.impulse, s.evaluation.burn_time) + "\n"
+          : "";
+  return {s.feasible, format_optimize_text(s, stats) + closest + "wrote " +
+                          (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)\n"};
 }
 
 }  // namespace caliber

@@ -7,6 +7,7 @@ add_executable(caliber_tests
   test_aero_envelope.cpp
   test_atmosphere.cpp
   test_catalog.cpp
+  test_catalog_study.cpp
   test_config.cpp
   test_datcom.cpp
   test_descent.cpp

@@ -17,6 +17,7 @@
 #include "lib/io/config_schema.hpp"
 #include "lib/io/drag_file.hpp"
 #include "lib/io/example_config.hpp"
+#include "lib/io/motor_catalog.hpp"
 #include "lib/io/motor_file.hpp"
 #include "lib/io/yaml_reader.hpp"
 #include "lib/mass/airframe_mass.hpp"
@@ -540,6 +541,30 @@ MassModelParameters Config::mass_parameters() const {
 }
 
 MassModel Config::mass_model() const { return MassModel::build(mass_parameters()); }
+
+Config with_catalog_motor(const Config& design, const CatalogMotor& motor) {
+  Config c = design;
+  MotorConfig& spec = c.motor_spec;
+  // What the catalog file says replaces what the design said of its own motor; where the motor
+  // sits (position, nozzle) stays the airframe's.
+  spec.file = motor.file;
+  spec.thrust.reset();
+  spec.burn_time.reset();
+  spec.total_impulse.reset();
+  spec.propellant_mass.reset();
+  spec.isp.reset();
+  spec.scaling = MotorScaling::fixed;
+  spec.case_mass.reset();
+  spec.case_length.reset();
+  spec.case_diameter.reset();
+  spec.grain.reset();
+  spec.structural_ratio.reset();
+  spec.catalog.reset();
+  c.motor = motor.motor;
+  c.motor_facts = {motor.total_mass - motor.propellant_mass, motor.length, motor.diameter};
+  c.mass_model();  // throws for a motor the airframe cannot hold
+  return c;
+}
 
 bool Config::same_values(const Config& other) const {
   Config a = *this, b = other;

@@ -129,6 +129,20 @@ struct GrainConfig {
   bool operator==(const GrainConfig&) const = default;
 };
 
+/// A commercial motor to be chosen from a catalog (motor.catalog): which folder, which motors
+/// the team considers and what fits the airframe. The design's own motor stays the "motor to
+/// be designed" of the requirement derivation.
+struct MotorCatalogConfig {
+  std::string folder;              ///< a folder of .eng/.rse files; empty: the shipped catalog
+  std::string classes;             ///< impulse classes, "K..M" (empty: every class)
+  std::string impulse;             ///< total impulse range, "4000..8000Ns" (empty: any)
+  std::optional<double> diameter;  ///< [m] the motor mount's diameter (absent: any that fits)
+  /// [m] longest motor the mount takes (absent: the body aft of the nose)
+  std::optional<double> max_length;
+  int top = 1;  ///< candidates flown in the 6DOF (the winner and runners-up)
+  bool operator==(const MotorCatalogConfig&) const = default;
+};
+
 /// How the motor was specified, so that it can be rebuilt for a new impulse and written back.
 struct MotorConfig {
   std::string file;                 ///< RASP .eng file (absolute path), empty for constant thrust
@@ -146,6 +160,8 @@ struct MotorConfig {
   std::optional<double> case_diameter;     ///< [m] (file: its header)
   std::optional<GrainConfig> grain;        ///< (default: a solid grain filling the case)
   std::optional<double> structural_ratio;  ///< case / (case + propellant) of a motor to design
+  /// Choose a commercial motor instead (optimize, design).
+  std::optional<MotorCatalogConfig> catalog;
 
   /// A motor whose total impulse the design may choose: constant thrust, or a curve with
   /// scaling thrust or time.
@@ -290,6 +306,13 @@ struct Config {
   bool same_values(const Config& other) const;
   bool operator==(const Config&) const = default;
 };
+
+struct CatalogMotor;
+/// The design flying a catalog motor as it is (scaling fixed): the file's curve, propellant,
+/// case mass (total less propellant) and dimensions; the motor's own keys and the catalog
+/// choice removed. Throws InputError when the mass model cannot be built with it (a motor
+/// longer than the rocket).
+Config with_catalog_motor(const Config& design, const CatalogMotor& motor);
 
 /// The aerodynamic model's options from a configuration: its interference option, site,
 /// nozzle; the classical option also integrates the MAC as OpenRocket does.

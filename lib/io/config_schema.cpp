@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "lib/core/errors.hpp"
+#include "lib/io/motor_catalog.hpp"
 
 namespace caliber {
 namespace {
@@ -359,6 +360,44 @@ void describe_motor(ConfigVisitor& v, MotorConfig& m) {
                        "",
                        {0.0, 1.0, false, true}},
                       m.structural_ratio);
+  optional_section(
+      v,
+      {"catalog",
+       "choose a commercial motor: optimize and design fly every motor of the catalog that fits "
+       "and rank them (the motor above stays the motor to be designed of derive)"},
+      m.catalog, [](ConfigVisitor& v, MotorCatalogConfig& k) {
+        v.file_path({"folder",
+                     "folder of RASP .eng / RockSim .rse files (default: the catalog "
+                     "shipped with caliber)"},
+                    k.folder, false);
+        v.text({"class", "impulse classes considered: L, K..M, K.., ..M (default: all)"}, k.classes,
+               std::string());
+        v.text({"impulse", "total impulse range: 4000..8000Ns, 5000.. (default: any)"}, k.impulse,
+               std::string());
+        v.optional_quantity({"diameter",
+                             "motor mount diameter; motors within 1.5 mm fit "
+                             "(default: any motor narrower than the body)",
+                             Quantity::length, "m", positive(2.0)},
+                            k.diameter);
+        v.optional_quantity({"max_length",
+                             "longest motor the mount takes (default: the body aft "
+                             "of the nose)",
+                             Quantity::length, "m", positive(50.0)},
+                            k.max_length);
+        v.integer({"top", "best motors flown in the 6DOF and reported in full"}, k.top, 1, 100, 1);
+        if (v.reading()) {
+          try {
+            if (!k.classes.empty()) parse_class_range(k.classes);
+          } catch (const InputError& e) {
+            v.require(false, "class", e.what());
+          }
+          try {
+            if (!k.impulse.empty()) parse_impulse_range(k.impulse);
+          } catch (const InputError& e) {
+            v.require(false, "impulse", e.what());
+          }
+        }
+      });
 }
 
 void describe_grid(ConfigVisitor& v, AeroGridSpec& g) {

@@ -42,6 +42,7 @@ motor:
   case: {mass: 3 kg, length: 0.95 m, diameter: 98 mm}
   grain: {outer_diameter: 90 mm, core_diameter: 30 mm, length: 0.8 m, aft_offset: 5 cm}
   structural_ratio: 0.3
+  catalog: {folder: ../../motors/toy_catalog, class: K..M, impulse: 1000..9000Ns, diameter: 98 mm, max_length: 0.8 m, top: 2}
 aerodynamics:
   cd_file: ../rasaero_like.csv
   interference: classical-barrowman

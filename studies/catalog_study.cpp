@@ -1,0 +1,359 @@
+#include "studies/catalog_study.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "lib/core/errors.hpp"
+#include "lib/core/numbers.hpp"
+#include "lib/io/csv.hpp"
+#include "lib/io/output_file.hpp"
+#include "sim/flight6d.hpp"
+
+namespace caliber {
+
+namespace {
+
+const auto f = format_fixed;
+
+MotorFilter filter_of(const MotorCatalogConfig& k) {
+  MotorFilter filter;
+  if (!k.classes.empty()) filter.classes = parse_class_range(k.classes);
+  if (!k.impulse.empty()) filter.impulse = parse_impulse_range(k.impulse);
+  return filter;  // the diameter is the mount's: a question of fit, reported per motor
+}
+
+std::string filter_text(const MotorCatalogConfig& k) {
+  std::vector<std::string> parts;
+  if (!k.classes.empty()) parts.push_back("class " + k.classes);
+  if (!k.impulse.empty()) parts.push_back("impulse " + k.impulse);
+  if (k.diameter) parts.push_back(f("%.0f", *k.diameter * 1e3) + " mm mount");
+  if (k.max_length) parts.push_back("at most " + f("%.0f", *k.max_length * 1e3) + " mm long");
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out.empty() ? "every motor" : out;
+}
+
+// Each missed requirement in the unit that makes them comparable: the apogee in its tolerance,
+// the static margin in the band's width, the others relative to their limit.
+double normalised_miss(const RequirementCheck& k, const RequirementsConfig& r) {
+  if (k.ok) return 0.0;
+  double scale = std::max(std::abs(k.limit), 1e-9);
+  if (k.equality) scale = k.tolerance;
+  if (k.unit == "cal") scale = r.static_margin_max - r.static_margin_min;
+  return -k.margin / scale;
+}
+
+// Scores a fitted candidate from its study.
+void score(CatalogCandidate& c) {
+  const OptimizeStudy& s = c.study;
+  c.failed = 0;
+  c.violation = 0.0;
+  double smallest = INFINITY;  // the smallest normalised margin (the robust objective)
+  for (const RequirementCheck& k : s.checks) {
+    c.failed += !k.ok;
+    c.violation += normalised_miss(k, s.requirements);
+    double scale = k.equality ? k.tolerance : std::max(std::abs(k.limit), 1e-9);
+    if (k.unit == "cal")
+      scale = s.requirements.static_margin_max - s.requirements.static_margin_min;
+    smallest = std::min(smallest, k.margin / scale);
+  }
+  switch (s.optimization.objective) {
+    case Objective::min_impulse:
+      c.score = s.evaluation.point.impulse;
+      break;
+    case Objective::min_liftoff_mass:
+      c.score = s.evaluation.liftoff_mass;
+      break;
+    case Objective::robust:
+      c.score = -smallest;
+      break;
+  }
+}
+
+// Every check that ran agrees: the 2DOF design meets every requirement and, when it was flown,
+// the 6DOF apogee is in the band too.
+bool meets(const CatalogCandidate& c) {
+  if (!c.error.empty() || !c.study.feasible || !c.flight_error.empty()) return false;
+  const RequirementsConfig& r = c.study.requirements;
+  return std::isnan(c.apogee_6dof) || std::abs(c.apogee_6dof - r.apogee) <= r.apogee_tolerance;
+}
+
+// Feasible first, by the objective; then by how far they miss; ties by name (the same order
+// for any thread count).
+bool better(const CatalogCandidate& a, const CatalogCandidate& b) {
+  const bool ok_a = meets(a), ok_b = meets(b);
+  if (ok_a != ok_b) return ok_a;
+  if (a.error.empty() != b.error.empty()) return a.error.empty();
+  if (ok_a && a.score != b.score) return a.score < b.score;
+  if (!ok_a && a.violation != b.violation) return a.violation < b.violation;
+  if (a.motor.designation != b.motor.designation) return a.motor.designation < b.motor.designation;
+  return a.motor.file < b.motor.file;
+}
+
+void optimize_candidate(const Config& design, CatalogCandidate& c, bool verify) {
+  try {
+    c.study = compute_optimize_study(with_catalog_motor(design, c.motor), verify);
+    c.verified = verify && !c.study.least_violation;
+    c.error.clear();
+    score(c);
+  } catch (const std::exception& e) {
+    c.error = e.what();
+  }
+}
+
+// The optimized design flown by the 6DOF (adaptive Dormand-Prince as the verification loop).
+void fly_6dof_check(CatalogCandidate& c) {
+  try {
+    Flight6DOptions o = Flight6DOptions::from_config(c.study.design.simulation);
+    o.integrator.method = Integrator::dopri;
+    o.integrator.tolerance = 1e-7;
+    c.apogee_6dof = fly_6dof(RigidBodyVehicle::from_config(c.study.design), o).result.flight.apogee;
+  } catch (const std::exception& e) {
+    c.flight_error = e.what();
+  }
+}
+
+std::string verdict(const CatalogCandidate& c) {
+  if (!c.flight_error.empty()) return "6DOF flight failed: " + c.flight_error;
+  if (!c.study.feasible) {
+    return "misses " + std::to_string(c.failed) + " (" + f("%.2f", c.violation) + " tolerances)";
+  }
+  if (!meets(c)) return "meets them in the 2DOF; the 6DOF apogee is out of the band";
+  return std::isnan(c.apogee_6dof) ? "meets every requirement (2DOF)"
+                                   : "meets every requirement (2DOF, 6DOF apogee)";
+}
+
+}  // namespace
+
+std::string motor_fit_problem(const Config& design, const MotorCatalogConfig& k,
+                              const CatalogMotor& m) {
+  const RocketConfig& r = design.rocket;
+  const MotorFilter mount;  // its tolerance: the same mount written as 75 or 76 mm
+  if (k.diameter && std::abs(m.diameter - *k.diameter) > mount.diameter_tolerance) {
+    return f("%.1f", m.diameter * 1e3) + " mm wide, the mount takes " +
+           f("%.1f", *k.diameter * 1e3) + " mm";
+  }
+  if (!k.diameter && m.diameter >= r.diameter) {
+    return f("%.1f", m.diameter * 1e3) + " mm wide, the body is " + f("%.1f", r.diameter * 1e3) +
+           " mm";
+  }
+  const double room = k.max_length ? *k.max_length : r.length - r.nose.length;
+  if (m.length > room) {
+    return f("%.0f", m.length * 1e3) + " mm long, " +
+           (k.max_length ? "the mount takes " : "the body aft of the nose is ") +
+           f("%.0f", room * 1e3) + " mm";
+  }
+  try {
+    with_catalog_motor(design, m);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+CatalogStudy compute_catalog_study(const Config& design, int threads) {
+  if (!design.motor_spec.catalog) {
+    throw InputError(design.name + ": no motor.catalog section: nothing to choose from");
+  }
+  const MotorCatalogConfig& k = *design.motor_spec.catalog;
+  const auto t0 = std::chrono::steady_clock::now();
+  CatalogStudy s;
+  s.design_name = design.name;
+  s.folder = k.folder.empty() ? shipped_motor_catalog() : k.folder;
+  s.filter_text = filter_text(k);
+  s.objective = design.optimization.objective;
+  const MotorCatalog catalog = load_motor_catalog({s.folder});
+  s.skipped = catalog.skipped;
+  s.catalog_size = static_cast<int>(catalog.motors.size());
+  const std::vector<CatalogMotor> matching = filter_motors(catalog.motors, filter_of(k));
+  s.matching = static_cast<int>(matching.size());
+  for (const CatalogMotor& m : matching) {
+    CatalogCandidate c(m);
+    c.rejected = motor_fit_problem(design, k, m);
+    (c.rejected.empty() ? s.ranked : s.unfit).push_back(std::move(c));
+  }
+
+  // Each candidate is its own optimization (no state shared between them): a parallel loop
+  // whose results land in fixed slots, so the ranking is the same for any thread count.
+  const int n = static_cast<int>(s.ranked.size());
+  const bool show = isatty(STDERR_FILENO) != 0;
+  int done = 0;
+#pragma omp parallel for schedule(dynamic) \
+    num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (int i = 0; i < n; ++i) {
+    optimize_candidate(design, s.ranked[static_cast<std::size_t>(i)], false);
+#pragma omp critical(catalog_progress)
+    {
+      ++done;
+      if (show) {
+        std::fprintf(stderr, "\rcaliber: motor %d/%d optimized   %s", done, n,
+                     done == n ? "\n" : "");
+      }
+    }
+  }
+  std::sort(s.ranked.begin(), s.ranked.end(), better);
+
+  // The best ones again with the 6DOF verification loop (the 2DOF target corrected until the
+  // 6DOF apogee is on target), then ranked among themselves on what the 6DOF showed.
+  const int top = std::min(k.top, n);
+#pragma omp parallel for schedule(dynamic) \
+    num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (int i = 0; i < top; ++i) {
+    CatalogCandidate& c = s.ranked[static_cast<std::size_t>(i)];
+    if (c.error.empty() && c.study.feasible) optimize_candidate(design, c, true);
+    if (c.error.empty()) fly_6dof_check(c);
+  }
+  std::sort(s.ranked.begin(), s.ranked.begin() + top, better);
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+std::string format_catalog_text(const CatalogStudy& s) {
+  std::ostringstream out;
+  static const char* objectives[] = {"lowest total impulse", "lowest lift-off mass",
+                                     "largest smallest margin"};
+  out << "motor selection: " << s.design_name << ", catalog " << s.folder << "\n  " << s.matching
+      << " of " << s.catalog_size << " motors match (" << s.filter_text << "), " << s.ranked.size()
+      << " fit the airframe; each flown as it is (never rescaled), empty "
+      << "mass and fin size optimized; ranked: requirements met first, then "
+      << objectives[static_cast<int>(s.objective)] << "; " << f("%.1f", s.seconds) << " s\n";
+  if (!s.skipped.empty()) {
+    out << "  " << s.skipped.size() << " catalog file(s) skipped:\n";
+    for (const SkippedFile& k : s.skipped) out << "    " << k.message << "\n";
+  }
+  out << "\n  rank  motor              maker      dia mm  impulse N s  burn s  empty kg  fin D m"
+         "  apogee m  SM rail  SM coast  liftoff kg  6DOF apogee m  verdict\n";
+  int rank = 0;
+  for (const CatalogCandidate& c : s.ranked) {
+    ++rank;
+    out << "  " << f("%4.0f", rank) << "  ";
+    std::string name = c.motor.designation;
+    name.resize(std::max<std::size_t>(name.size(), 17), ' ');
+    std::string maker = c.motor.manufacturer;
+    maker.resize(std::max<std::size_t>(maker.size(), 9), ' ');
+    out << name << "  " << maker << f("%7.1f", c.motor.diameter * 1e3)
+        << f("%13.0f", c.motor.total_impulse) << f("%8.2f", c.motor.burn_time);
+    if (!c.error.empty()) {
+      out << "  could not be optimized: " << c.error << "\n";
+      continue;
+    }
+    const DesignEvaluation& e = c.study.evaluation;
+    out << f("%10.2f", e.point.empty_mass) << f("%9.4f", e.point.fin_size)
+        << f("%10.1f", e.flight.apogee) << f("%9.2f", e.sm_rail_exit) << f("%10.2f", e.sm_coast_max)
+        << f("%12.2f", e.liftoff_mass)
+        << (std::isnan(c.apogee_6dof) ? std::string(15, ' ') : f("%15.1f", c.apogee_6dof)) << "  "
+        << verdict(c) << "\n";
+  }
+  if (!s.unfit.empty()) {
+    out << "\n  " << s.unfit.size() << " matching motor(s) do not fit:\n";
+    for (const CatalogCandidate& c : s.unfit) {
+      out << "    " << c.motor.designation << " (" << c.motor.manufacturer << "): " << c.rejected
+          << "\n";
+    }
+  }
+  if (const CatalogCandidate* b = s.best()) {
+    out << "\n  chosen: " << b->motor.designation << " (" << b->motor.manufacturer << ", "
+        << b->motor.file << ")"
+        << (meets(*b) ? "" : ": no catalog motor meets every requirement; this one misses least")
+        << "\n";
+  } else {
+    out << "\n  no catalog motor fits this airframe\n";
+  }
+  return out.str();
+}
+
+std::string catalog_ranking_csv(const CatalogStudy& s) {
+  CsvWriter w;
+  w.header({"rank",
+            "designation",
+            "manufacturer",
+            "diameter_m",
+            "length_m",
+            "total_impulse_Ns",
+            "average_thrust_N",
+            "burn_time_s",
+            "propellant_kg",
+            "case_kg",
+            "empty_mass_kg",
+            "fin_size_m",
+            "apogee_m",
+            "sm_rail_exit_cal",
+            "sm_coast_max_cal",
+            "liftoff_mass_kg",
+            "rail_exit_speed_m_s",
+            "max_mach",
+            "checked_with",
+            "meets_requirements",
+            "requirements_missed",
+            "violation",
+            "error",
+            "file"});
+  int rank = 0;
+  for (const CatalogCandidate& c : s.ranked) {
+    const CatalogMotor& m = c.motor;
+    w.integer(++rank).text(m.designation).text(m.manufacturer);
+    w.numbers({m.diameter, m.length, m.total_impulse, m.average_thrust, m.burn_time,
+               m.propellant_mass, m.total_mass - m.propellant_mass});
+    if (c.error.empty()) {
+      const DesignEvaluation& e = c.study.evaluation;
+      w.numbers({e.point.empty_mass, e.point.fin_size, e.flight.apogee, e.sm_rail_exit,
+                 e.sm_coast_max, e.liftoff_mass, e.flight.rail_exit_speed, e.flight.max_mach});
+      w.number(c.apogee_6dof).text(c.verified ? "true" : "false");
+      w.text(meets(c) ? "true" : "false");
+      w.integer(c.failed).number(c.violation).text(c.flight_error);
+    } else {
+      for (int i = 0; i < 8; ++i) w.empty();
+      w.empty().empty().text("false").empty().empty().text(c.error);
+    }
+    w.text(m.file).end_row();
+  }
+  return w.str();
+}
+
+CatalogStudy run_catalog_study(const Config& design, int threads,
+                               const std::filesystem::path& dir) {
+  make_output_dir(dir);
+  CatalogStudy s = compute_catalog_study(design, threads);
+  write_text_file(dir / "catalog_ranking.csv", catalog_ranking_csv(s));
+  return s;
+}
+
+std::vector<CatalogMotor> closest_catalog_motors(const std::vector<CatalogMotor>& motors,
+                                                 double total_impulse, double burn_time,
+                                                 std::size_t count) {
+  const auto distance = [&](const CatalogMotor& m) {
+    return std::hypot(std::log(m.total_impulse / total_impulse), std::log(m.burn_time / burn_time));
+  };
+  std::vector<CatalogMotor> out = motors;
+  std::stable_sort(out.begin(), out.end(), [&](const CatalogMotor& a, const CatalogMotor& b) {
+    return distance(a) < distance(b);
+  });
+  if (out.size() > count) out.erase(out.begin() + static_cast<std::ptrdiff_t>(count), out.end());
+  return out;
+}
+
+std::string closest_catalog_motors_text(double total_impulse, double burn_time) {
+  try {
+    const MotorCatalog catalog = load_motor_catalog({shipped_motor_catalog()});
+    std::ostringstream out;
+    out << "catalog motors closest to " << f("%.0f", total_impulse) << " N s in "
+        << f("%.2f", burn_time) << " s (shipped catalog; choose one with motor.catalog):\n";
+    for (const CatalogMotor& m :
+         closest_catalog_motors(catalog.motors, total_impulse, burn_time, 3)) {
+      out << "  " << m.designation << " (" << m.manufacturer << ", " << f("%.0f", m.diameter * 1e3)
+          << " mm): " << f("%.0f", m.total_impulse) << " N s in " << f("%.2f", m.burn_time)
+          << " s, " << f("%.2f", m.total_mass) << " kg\n";
+    }
+    return out.str();
+  } catch (const InputError&) {
+    return "";  // no shipped catalog beside this binary: nothing to compare with
+  }
+}
+
+}  // namespace caliber
