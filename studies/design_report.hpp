@@ -27,7 +27,8 @@ struct DesignJob {
   bool feasible = false;  ///< the 2DOF optimum meets every requirement as asked
   /// The 2DOF optimum, the 6DOF check of the same design and the Monte Carlo, together.
   Verdict verdict;
-  Config design;  ///< the optimized design
+  Config design;             ///< the optimized design
+  std::string catalog_text;  ///< the motor selection (a design with motor.catalog), else empty
   std::string derive_text, optimize_text, fins_text, mc_text;
   std::string flight_error;  ///< why the 6DOF or 2DOF flight of the design failed (else empty)
   FlightResult flight_2dof;

@@ -6,6 +6,7 @@
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/csv.hpp"
+#include "studies/catalog_study.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
 
@@ -203,7 +204,16 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << f("%.3f", s.solution.seconds) << " s\n";
   out << "  free variables:";
   for (const auto& n : s.free_names) out << " " << n;
-  out << "\n\ndesign\n"
+  const MotorConfig& motor = s.design.motor_spec;
+  const std::string motor_file = std::filesystem::path(motor.file).filename().string();
+  out << "\n\ndesign\n  motor                " << [&]() -> std::string {
+    if (motor.file.empty()) return "constant thrust, to be designed (impulse a variable)";
+    if (motor.scaling == MotorScaling::fixed) {
+      return motor_file + " as it is (a motor from a file is never rescaled; scaling: fixed)";
+    }
+    return "the curve of " + motor_file + ", to be designed: scaled in " +
+           (motor.scaling == MotorScaling::time ? "time" : "thrust");
+  }() << "\n"
       << "  total impulse        " << f("%10.1f", e.point.impulse) << " N s\n"
       << "  average thrust       " << f("%10.1f", e.thrust) << " N\n"
       << "  burn time            " << f("%10.3f", e.burn_time) << " s\n"
@@ -312,7 +322,13 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
   write_text_file(dir / "design.yaml", resolved_config_yaml(outcome.study.design));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
   outcome.feasible = outcome.study.feasible;
-  outcome.text = format_optimize_text(outcome.study, stats) + "wrote " +
+  // A motor to be designed: what a team could buy instead.
+  const std::string closest = c.motor_spec.designable()
+                                  ? closest_catalog_motors_text(outcome.study.two.point.impulse,
+                                                                outcome.study.two.burn_time) +
+                                        "\n"
+                                  : "";
+  outcome.text = format_optimize_text(outcome.study, stats) + closest + "wrote " +
                  (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)\n";
   return outcome;
 }

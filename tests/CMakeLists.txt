@@ -8,6 +8,7 @@ add_executable(caliber_tests
   test_ascent_margin.cpp
   test_atmosphere.cpp
   test_catalog.cpp
+  test_catalog_study.cpp
   test_config.cpp
   test_datcom.cpp
   test_descent.cpp

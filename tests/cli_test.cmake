@@ -268,3 +268,12 @@ file(MAKE_DIRECTORY "${WORK_DIR}/mc_bad")
 file(WRITE "${WORK_DIR}/mc_bad/samples.csv" "${mc_header}\n${mc_row1}\n${mc_bad}\n")
 expect_run(2 "samples.csv:3:" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
 expect_run(2 "(wind.speed_m_s), got 'abc'" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
+
+# Choosing a motor from a catalog: the ranking, the chosen motor flown as it is, and --top's range.
+expect_run(0 "chosen: M1520-BS" optimize --set motor.catalog.folder=${SOURCE_DIR}/tests/data/motors/toy_catalog
+           --set requirements.static_margin_max=2.5 --out catalog)
+if(NOT EXISTS "${WORK_DIR}/catalog/catalog_ranking.csv")
+  message(FATAL_ERROR "caliber optimize with a catalog did not write catalog_ranking.csv")
+endif()
+expect_run(2 "--top" optimize --top 0)
+expect_run(2 "motor.catalog.class" optimize --set motor.catalog.class=K..Mx)
