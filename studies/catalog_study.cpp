@@ -236,12 +236,17 @@ CatalogStudy compute_catalog_study(const Config& design, int threads) {
 
 std::string format_catalog_text(const CatalogStudy& s) {
   std::ostringstream out;
+  const long unreachable =
+      std::count_if(s.ranked.begin(), s.ranked.end(),
+                    [](const CatalogCandidate& c) { return !c.unreachable.empty(); });
   static const char* objectives[] = {"lowest total impulse", "lowest lift-off mass",
                                      "largest smallest margin"};
   out << "motor selection: " << s.design_name << ", catalog " << s.folder << "\n  " << s.matching
       << " of " << s.catalog_size << " motors match (" << s.filter_text << "), " << s.ranked.size()
-      << " fit the airframe; each flown as it is (never rescaled), empty "
-      << "mass and fin size optimized; ranked: requirements met first, then "
+      << " fit the airframe, " << unreachable
+      << " of them too weak for the band by an energy bound; the others flown as they are "
+         "(never rescaled) with empty mass and fin size optimized; ranked: requirements met "
+         "first, then "
       << objectives[static_cast<int>(s.objective)] << "; " << f("%.1f", s.seconds) << " s\n";
   if (!s.skipped.empty()) {
     out << "  " << s.skipped.size() << " catalog file(s) skipped:\n";

@@ -32,7 +32,7 @@ std::vector<OutputRow> flight_rows(const FlightResult& r) {
       {"liftoff_mass_kg", "lift-off mass", r.liftoff_mass, "kg"},
       {"rail_exit_alpha_deg", "rail-exit angle of attack (cross wind)",
        rad_to_deg(r.rail_exit_alpha), "deg"},
-      {"static_margin_rail_exit_cal", "static margin at rail exit", r.static_margin_rail_exit,
+      {"static_margin_rail_exit_cal", "static margin at rail exit (cross wind)", r.static_margin_rail_exit,
        "cal"},
       {"static_margin_burnout_cal", "static margin at burnout", r.static_margin_burnout, "cal"},
       {"static_margin_min_cal", "static margin, minimum over the ascent", r.static_margin_min,
