@@ -7,11 +7,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <numeric>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/io/config_schema.hpp"
 #include "lib/io/csv.hpp"
 #include "lib/io/kml.hpp"
 #include "studies/json_output.hpp"
@@ -124,6 +126,69 @@ struct FlownSamples {
   double seconds = 0.0;
 };
 
+// FNV-1a, 64 bits (Fowler, Noll, Vo): a stable fingerprint of a text, the same on every
+// machine and build (std::hash is not).
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char ch : text) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// What samples.csv's rows belong to, one "key=value" line each, written beside it as
+// samples.id: the seed, the flight model, and fingerprints of the resolved design and of the
+// study without its sample count (a resumed run may ask for more samples of the same study).
+std::string samples_identity(const MonteCarloRunner& runner) {
+  const MonteCarloConfig& study = runner.study();
+  Config design = runner.design();
+  design.monte_carlo.reset();
+  Config with_study = design;
+  with_study.monte_carlo = study;
+  with_study.monte_carlo->samples = 1;
+  const std::uint64_t d = fnv1a(resolved_config_yaml(design));
+  const std::uint64_t s = fnv1a(resolved_config_yaml(with_study)) ^ d;
+  char hex[2][17];
+  std::snprintf(hex[0], sizeof hex[0], "%016llx", static_cast<unsigned long long>(d));
+  std::snprintf(hex[1], sizeof hex[1], "%016llx", static_cast<unsigned long long>(s));
+  const auto& models = flight_model_words();
+  return "seed=" + std::to_string(study.seed) + "\nmodel=" +
+         std::string(models.words()[static_cast<std::size_t>(models.index(study.model))].word) +
+         "\ndesign=" + hex[0] + "\nstudy=" + hex[1] + "\n";
+}
+
+// --resume continues the same study only: the rows of another seed, model, design or study
+// would be mixed into this one's statistics without a word.
+void check_samples_identity(const std::filesystem::path& id_file, const std::string& expected) {
+  std::ifstream in(id_file, std::ios::binary);
+  if (!in) {
+    throw InputError(id_file.string() +
+                     ": missing, so samples.csv beside it cannot be checked to belong to this "
+                     "study; --resume continues a run of this version of caliber (remove "
+                     "samples.csv to start anew)");
+  }
+  std::ostringstream found;
+  found << in.rdbuf();
+  const std::string text = found.str();
+  static const char* names[] = {"seed", "model", "design", "study"};
+  static const char* what[] = {"another seed", "another flight model",
+                               "another design (a value of the design file or --set differs)",
+                               "another uncertainty model"};
+  for (int k = 0; k < 4; ++k) {
+    const auto line = [&](const std::string& t) {
+      const std::string key = std::string(names[k]) + "=";
+      const std::size_t at = t.find(key);
+      return at == std::string::npos ? std::string() : t.substr(at, t.find('\n', at) - at);
+    };
+    if (line(text) != line(expected)) {
+      throw InputError(id_file.string() + ": samples.csv holds the samples of " + what[k] + " (" +
+                       line(text) + ", this run " + line(expected) +
+                       "); --resume continues the same study only");
+    }
+  }
+}
+
 FlownSamples fly_samples(
     const MonteCarloRunner& runner, const McRunSettings& settings, const std::filesystem::path& dir,
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather) {
@@ -132,8 +197,11 @@ FlownSamples fly_samples(
   if (writer) make_output_dir(dir);
   const std::filesystem::path samples_file = dir / "samples.csv";
   std::map<std::size_t, McSample> earlier;
+  const std::filesystem::path id_file = dir / "samples.id";
+  const std::string identity = samples_identity(runner);
   if (settings.resume) {
     if (settings.ranks > 1) throw InputError("--resume runs in one process (not under mpirun)");
+    check_samples_identity(id_file, identity);
     earlier = read_mc_samples(samples_file, runner);
     if (!earlier.empty() && earlier.rbegin()->first >= static_cast<std::size_t>(study.samples)) {
       throw InputError(samples_file.string() + " holds sample " +
@@ -154,6 +222,7 @@ FlownSamples fly_samples(
   // interruption does not remain; rows then follow as samples finish.
   std::optional<OutputFile> stream;
   if (writer) {
+    write_text_file(id_file, identity);
     stream.emplace(samples_file);
     CsvWriter head;
     head.header(mc_samples_header(runner));

@@ -104,6 +104,7 @@ file(STRINGS "${WORK_DIR}/mc_full/samples.csv" lines)
 list(SUBLIST lines 0 21 kept)
 list(JOIN kept "\n" kept_text)
 file(WRITE "${WORK_DIR}/mc_cut/samples.csv" "${kept_text}\n12,ok,\"\",1.5")  # the last line was cut mid-row
+file(COPY "${WORK_DIR}/mc_full/samples.id" DESTINATION "${WORK_DIR}/mc_cut")  # what the rows belong to
 expect_run(0 "20 resumed" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_cut --resume)
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/mc_full/summary.json" "${WORK_DIR}/mc_cut/summary.json"
                 RESULT_VARIABLE differ)
@@ -266,6 +267,7 @@ list(GET mc_lines 2 mc_row2)
 string(REGEX REPLACE "^([0-9]+,[a-z]+,\"[^\"]*\",)[^,]*" "\\1abc" mc_bad "${mc_row2}")
 file(MAKE_DIRECTORY "${WORK_DIR}/mc_bad")
 file(WRITE "${WORK_DIR}/mc_bad/samples.csv" "${mc_header}\n${mc_row1}\n${mc_bad}\n")
+file(COPY "${WORK_DIR}/mc_full/samples.id" DESTINATION "${WORK_DIR}/mc_bad")
 expect_run(2 "samples.csv:3:" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
 expect_run(2 "(wind.speed_m_s), got 'abc'" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml -n 40 --out mc_bad --resume)
 

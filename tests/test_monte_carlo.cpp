@@ -351,11 +351,51 @@ TEST_CASE("A resumed run ends with the numbers of an uninterrupted one", "[mc][r
   for (int i = 0; i < 5 && std::getline(in, l); ++i) kept += l + "\n";
   std::getline(in, l);
   std::ofstream(cut / "samples.csv", std::ios::binary) << kept << l.substr(0, l.size() / 2);
+  fs::copy_file(full / "samples.id", cut / "samples.id");
   McRunSettings resume = quiet();
   resume.resume = true;
   const std::string text = run_monte_carlo(design, mc, resume, cut);
   CHECK_THAT(text, Catch::Contains("4 flown") && Catch::Contains("4 resumed from samples.csv"));
   CHECK(read_text(cut / "summary.json") == read_text(full / "summary.json"));
+}
+
+TEST_CASE("A resumed run refuses the samples of another seed, model, design or study",
+          "[mc][resume]") {
+  // Issue 13: rows of another run were mixed in without a word. samples.id beside samples.csv
+  // names what they belong to; each difference is refused by name, and more samples of the
+  // same study are allowed (each sample depends on (seed, index) alone).
+  const Config design = load_example_config();
+  const MonteCarloConfig mc = thrust_study(6, FlightModel::point_mass_2dof);
+  const fs::path dir = scratch_dir("identity");
+  run_monte_carlo(design, mc, quiet(), dir);
+  CHECK_THAT(read_text(dir / "samples.id"),
+             Catch::StartsWith("seed=1\nmodel=2dof\ndesign=") && Catch::Contains("\nstudy="));
+  McRunSettings resume = quiet();
+  resume.resume = true;
+  MonteCarloConfig seed = mc;
+  seed.seed = 2;
+  CHECK_THROWS_WITH(run_monte_carlo(design, seed, resume, dir),
+                    Catch::Contains("samples.id") && Catch::Contains("another seed") &&
+                        Catch::Contains("seed=1, this run seed=2"));
+  MonteCarloConfig model = mc;
+  model.model = FlightModel::rigid_body_6dof;
+  CHECK_THROWS_WITH(run_monte_carlo(design, model, resume, dir),
+                    Catch::Contains("another flight model"));
+  const Config heavier = load_example_config({{"rocket.mass.empty", "22 kg"}});
+  CHECK_THROWS_WITH(run_monte_carlo(heavier, mc, resume, dir), Catch::Contains("another design"));
+  MonteCarloConfig wider = mc;
+  wider.parameters[0].distribution.b = 1950.0;
+  CHECK_THROWS_WITH(run_monte_carlo(design, wider, resume, dir),
+                    Catch::Contains("another uncertainty model"));
+  // More samples of the same study: resumed.
+  MonteCarloConfig more = mc;
+  more.samples = 8;
+  CHECK_THAT(run_monte_carlo(design, more, resume, dir),
+             Catch::Contains("2 flown") && Catch::Contains("6 resumed from samples.csv"));
+  // Without samples.id nothing can be checked: refused, saying how to start anew.
+  fs::remove(dir / "samples.id");
+  CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
+                    Catch::Contains("samples.id: missing") && Catch::Contains("start anew"));
 }
 
 TEST_CASE("summary.json keeps a study name with quotes and non-ASCII text, and the statistics",
