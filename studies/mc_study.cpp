@@ -16,6 +16,7 @@
 #include "lib/io/config_schema.hpp"
 #include "lib/io/csv.hpp"
 #include "lib/io/kml.hpp"
+#include "studies/design_report.hpp"
 #include "studies/json_output.hpp"
 #include "studies/landing_output.hpp"
 #include "studies/output.hpp"
@@ -101,13 +102,10 @@ LoadedStudy load_study(const ConfigSource& source, const std::vector<Override>& 
   if (study_file) {
     ls.study = load_study_file(*study_file);
   } else {
+    // Without a study: the design file's own, else the framework's "everything" group about
+    // the design's own values (what `caliber design` flies; docs/models.md, group 4).
     const Config plain = source.load(overrides);
-    if (!plain.monte_carlo) {
-      throw InputError(
-          "no Monte Carlo study: give --study FILE (see studies/mc_*.yaml) or a monte_carlo "
-          "section in the design file");
-    }
-    ls.study = *plain.monte_carlo;
+    ls.study = plain.monte_carlo ? *plain.monte_carlo : default_robustness_study(plain);
   }
   if (settings.samples) ls.study.samples = *settings.samples;
   if (settings.seed) ls.study.seed = static_cast<std::uint64_t>(*settings.seed);
@@ -507,8 +505,14 @@ std::string format_mc_text(const McSummary& m) {
   out << "  varied:";
   for (const UncertainParameter& p : study.parameters) {
     const double k = p.unit.empty() ? 1.0 : unit_factor(p.unit, p.quantity);
-    out << " " << p.path << " " << (p.distribution.mean_is_nominal ? "nominal +- " : "")
-        << p.distribution.describe(k, p.unit) << ";";
+    out << " " << p.path << " " << (p.distribution.mean_is_nominal ? "nominal +- " : "");
+    if (p.distribution.sd_is_relative) {
+      // b is a fraction of the mean, not an sd in the unit (resolved when a sample is drawn).
+      out << "N(0, " << format_number(100.0 * p.distribution.b) << " % of "
+          << (p.distribution.mean_is_nominal ? "nominal" : "the mean") << ");";
+    } else {
+      out << p.distribution.describe(k, p.unit) << ";";
+    }
   }
   if (study.aero_error)
     out << " aerodynamic error " << study.aero_error->describe(1.0, "") << " on each of C_X..C_n;";

@@ -112,7 +112,9 @@ if(differ)
   message(FATAL_ERROR "a resumed Monte Carlo run does not reproduce the uninterrupted one")
 endif()
 expect_run(0 "6DOF flight of the sample" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml --replay 7 --out mc_replay)
-expect_run(2 "no Monte Carlo study" mc)
+# Without a study: the framework's "everything" group about the design (issue 16).
+expect_run(0 "study everything" mc -n 8 --model 2dof --out mc_default)
+expect_run(0 "inertia.loaded.pitch nominal +- N(0, 10 % of nominal)" mc -n 8 --model 2dof --out mc_default)
 expect_run(0 "2DOF" mc --study ${SOURCE_DIR}/studies/mc_propulsion.yaml -n 20 --model 2dof --out mc2)
 
 # MPI: two ranks produce exactly the single-process results (when built with MPI).
