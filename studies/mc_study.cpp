@@ -502,6 +502,13 @@ std::string format_mc_text(const McSummary& m) {
       << fixed("%.0f", static_cast<double>(m.flown) / std::max(m.seconds, 1e-9)) << " samples/s)"
       << (m.resumed == 0 ? "" : ", " + std::to_string(m.resumed) + " resumed from samples.csv")
       << "\n";
+  // A study that fails most of its samples says so first: its statistics describe the few
+  // that flew (issue 16: absolute spreads of another rocket made every sample tumble).
+  if (m.samples > 0 && 2 * m.failed > m.samples) {
+    out << "  WARNING: " << m.failed << " of " << m.samples
+        << " samples failed: the statistics below describe the others only; check that the "
+           "study's spreads fit this rocket (the reasons are listed below)\n";
+  }
   out << "  varied:";
   for (const UncertainParameter& p : study.parameters) {
     const double k = p.unit.empty() ? 1.0 : unit_factor(p.unit, p.quantity);

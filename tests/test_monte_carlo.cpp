@@ -359,6 +359,21 @@ TEST_CASE("A resumed run ends with the numbers of an uninterrupted one", "[mc][r
   CHECK(read_text(cut / "summary.json") == read_text(full / "summary.json"));
 }
 
+TEST_CASE("A study that fails most of its samples says so first", "[mc]") {
+  // Thrust U(100, 290) N, all below the 300 N the example needs to move on its rail (by hand,
+  // in "A failed sample is recorded..."): every sample fails; U(1500, 1900) N: none does.
+  const Config design = load_example_config();
+  MonteCarloConfig weak = thrust_study(10, FlightModel::point_mass_2dof);
+  weak.parameters[0].distribution = {DistributionKind::uniform, 100.0, 290.0, 0.0, 0.0};
+  const std::string text = run_monte_carlo(design, weak, quiet(), scratch_dir("weak"));
+  const std::size_t warning = text.find("WARNING: 10 of 10 samples failed");
+  REQUIRE(warning != std::string::npos);
+  CHECK(warning < text.find("varied:"));
+  const std::string fine = run_monte_carlo(design, thrust_study(10, FlightModel::point_mass_2dof),
+                                           quiet(), scratch_dir("fine"));
+  CHECK_THAT(fine, !Catch::Contains("WARNING"));
+}
+
 TEST_CASE("A resumed run refuses the samples of another seed, model, design or study",
           "[mc][resume]") {
   // Issue 13: rows of another run were mixed in without a word. samples.id beside samples.csv
