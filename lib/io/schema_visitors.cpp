@@ -232,8 +232,10 @@ class SchemaReader final : public ConfigVisitor {
       return;
     }
     resize(n.size());
+    // `m` lives in frames_, which the items' frames reallocate: nothing of it after this.
+    const std::string list_path = m.child_path(key);
     for (std::size_t i = 0; i < n.size(); ++i) {
-      const std::string path = m.child_path(key) + "[" + std::to_string(i) + "]";
+      const std::string path = list_path + "[" + std::to_string(i) + "]";
       const YAML::Node item_node = n[i];
       if (!item_node.IsMap()) {
         reader_.error(item_node, path,
