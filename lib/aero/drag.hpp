@@ -36,8 +36,12 @@ class DragCurve {
     const std::size_t i = static_cast<std::size_t>(it - mach_.begin()) - 1;
     const double h = mach_[i + 1] - mach_[i], t = (mach - mach_[i]) / h;
     const double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * c[i] + (t3 - 2 * t2 + t) * h * d[i] +
-           (-2 * t3 + 3 * t2) * c[i + 1] + (t3 - t2) * h * d[i + 1];
+    const double v = (2 * t3 - 3 * t2 + 1) * c[i] + (t3 - 2 * t2 + t) * h * d[i] +
+                     (-2 * t3 + 3 * t2) * c[i + 1] + (t3 - t2) * h * d[i + 1];
+    // With Fritsch-Carlson slopes the cubic is monotone on the interval, so it lies between its
+    // end values; the clamp removes the rounding that could take it past them (a table's
+    // largest C_D, 5, came out 5 + 1 ulp; found by fuzz_drag).
+    return std::clamp(v, std::min(c[i], c[i + 1]), std::max(c[i], c[i + 1]));
   }
 
   bool is_constant() const { return mach_.size() == 1 && on_.front() == off_.front(); }
