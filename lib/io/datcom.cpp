@@ -13,8 +13,8 @@
 #include "lib/aero/geometry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/numbers.hpp"
-#include "lib/core/units.hpp"
 #include "lib/core/text_lines.hpp"
+#include "lib/core/units.hpp"
 
 namespace caliber {
 namespace {

@@ -6,9 +6,9 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/numbers.hpp"
+#include "lib/core/text_lines.hpp"
 #include "lib/io/eng_file.hpp"
 #include "lib/io/rse_file.hpp"
-#include "lib/core/text_lines.hpp"
 #include "lib/io/thrust_csv.hpp"
 
 namespace caliber {

@@ -2,8 +2,8 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/numbers.hpp"
-#include "lib/core/units.hpp"
 #include "lib/core/text_lines.hpp"
+#include "lib/core/units.hpp"
 
 namespace caliber {
 namespace {
