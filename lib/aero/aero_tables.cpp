@@ -33,14 +33,15 @@ void check_axis(const std::vector<double>& axis, const char* name) {
 }
 
 // Cell and weight on one axis, clamped at the ends. A NaN x gives the first cell with a NaN
-// weight, so that whatever is interpolated with it is NaN (the search would leave the axis).
+// weight, so that whatever is interpolated with it is NaN (the search would leave the axis),
+// also on a one-point axis, where the weight is otherwise unused (found by fuzz_aero_tables).
 struct Bracket {
   std::size_t i;
   double w;
 };
 
 Bracket bracket(const std::vector<double>& axis, double x) {
-  if (std::isnan(x)) return {0, axis.size() == 1 ? 0.0 : x};
+  if (std::isnan(x)) return {0, x};
   if (axis.size() == 1 || x <= axis.front()) return {0, 0.0};
   if (x >= axis.back()) return {axis.size() - 2, 1.0};
   const auto it = std::upper_bound(axis.begin(), axis.end(), x);
