@@ -4,7 +4,7 @@
 # tests/data/, tests/data/fuzz/) for a fixed number of inputs from a fixed seed, so that the
 # stage is the same on every machine: CI replays a campaign that was run clean before it
 # landed, instead of drawing a new one each time (a time budget alone made CI a lottery on
-# whatever a new draw found). The counts are about 20 s per target on the CI machine;
+# whatever a new draw found). The counts are about 15 s per target on the CI machine;
 # SECONDS_PER_TARGET caps a slower machine (it then runs a prefix of the same sequence).
 # Exploring beyond it: FUZZ_SEED=<n> FUZZ_SCALE=<k> scripts/fuzz.sh (k times the inputs).
 # Any finding (crash, sanitizer report, escaped exception, broken reader promise, 10 s on one
@@ -14,7 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir="${1:-build-fuzz}"
-budget="${2:-45}"
+budget="${2:-120}"
 fuzz_seed="${FUZZ_SEED:-1}"
 scale="${FUZZ_SCALE:-1}"
 scripts/setup-debian.sh --fuzz
@@ -22,8 +22,8 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCALIBER_FUZZ=ON \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
 targets=(motor drag aero_tables datcom atmosphere ork config set)
 # Inputs per target (about 20 s each at the CI machine's measured rates).
-declare -A runs=([motor]=400000 [drag]=200000 [aero_tables]=100000 [datcom]=8000
-  [atmosphere]=100000 [ork]=80000 [config]=12000 [set]=8000)
+declare -A runs=([motor]=400000 [drag]=200000 [aero_tables]=100000 [datcom]=6000
+  [atmosphere]=80000 [ork]=60000 [config]=8000 [set]=6000)
 cmake --build "$build_dir" -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
@@ -220,39 +221,66 @@ class RigidBody6D {
   const RigidBodyVehicle& vehicle() const { return v_; }
 
   // Counts a right-hand side beyond the tables' grid (or stops the flight, by the policy).
+  // Inside a Dormand-Prince trial the 'fail' policy waits for the step to be accepted: a
+  // rejected trial may pass through states the flight never reaches (issue 13).
   void check_range(double t, const AirData& a) const {
     const AeroTables::Excursion e = v_.tables->excursion(a.alpha, a.beta, a.mach);
     if (!e.any()) return;
     if (policy_ == TableRangePolicy::fail) {
-      std::ostringstream msg;
-      msg << "the flight left the aerodynamic tables (alpha " << rad_to_deg(a.alpha)
-          << " deg, beta " << rad_to_deg(a.beta) << " deg, Mach " << a.mach
-          << "; the grid covers alpha " << rad_to_deg(v_.tables->alpha().front()) << " to "
-          << rad_to_deg(v_.tables->alpha().back()) << " deg, beta "
-          << rad_to_deg(v_.tables->beta().front()) << " to " << rad_to_deg(v_.tables->beta().back())
-          << " deg, Mach up to " << v_.tables->mach().back()
-          << "); the table-range policy is 'fail'";
-      throw SimulationError(msg.str(), t);
+      if (!in_trial_) throw SimulationError(range_message(a.alpha, a.beta, a.mach), t);
+      if (!pending_) pending_ = PendingExcursion{t, a.alpha, a.beta, a.mach};
+      return;
     }
     ++range_.evaluations;
     range_.alpha = std::max(range_.alpha, e.alpha);
     range_.beta = std::max(range_.beta, e.beta);
     if (e.mach > 0.0) range_.mach = std::max(range_.mach, a.mach);
   }
+  std::string range_message(double alpha, double beta, double mach) const {
+    std::ostringstream msg;
+    msg << "the flight left the aerodynamic tables (alpha " << rad_to_deg(alpha) << " deg, beta "
+        << rad_to_deg(beta) << " deg, Mach " << mach << "; the grid covers alpha "
+        << rad_to_deg(v_.tables->alpha().front()) << " to " << rad_to_deg(v_.tables->alpha().back())
+        << " deg, beta " << rad_to_deg(v_.tables->beta().front()) << " to "
+        << rad_to_deg(v_.tables->beta().back()) << " deg, Mach up to " << v_.tables->mach().back()
+        << "); the table-range policy is 'fail'";
+    return msg.str();
+  }
   struct RangeCount {
     long evaluations = 0;
     double alpha = 0.0, beta = 0.0, mach = 0.0;
   };
   const RangeCount& range() const { return range_; }
-  // Dormand-Prince trials (sim/flight_driver.hpp): a rejected one leaves no count behind.
-  void begin_trial() const { range_before_trial_ = range_; }
-  void reject_trial() const { range_ = range_before_trial_; }
+  // Dormand-Prince trials (sim/flight_driver.hpp): a rejected one leaves no count behind, an
+  // accepted one that left the tables stops a flight under the 'fail' policy.
+  void begin_trial() const {
+    range_before_trial_ = range_;
+    pending_.reset();
+    in_trial_ = true;
+  }
+  void reject_trial() const {
+    range_ = range_before_trial_;
+    pending_.reset();
+    in_trial_ = false;
+  }
+  void accept_trial() const {
+    in_trial_ = false;
+    if (!pending_) return;
+    const PendingExcursion p = *pending_;
+    pending_.reset();
+    throw SimulationError(range_message(p.alpha, p.beta, p.mach), p.t);
+  }
 
  private:
   const RigidBodyVehicle& v_;
   TableRangePolicy policy_;
   mutable RangeCount range_;  // diagnostics only; one system per flight
   mutable RangeCount range_before_trial_;
+  struct PendingExcursion {
+    double t, alpha, beta, mach;
+  };
+  mutable std::optional<PendingExcursion> pending_;  // 'fail' inside a trial, not yet accepted
+  mutable bool in_trial_ = false;
   AeroReference ref_;
   double cos_el_, sin_el_;
   Eigen::Vector3d rail_dir_;

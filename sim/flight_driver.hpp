@@ -256,6 +256,7 @@ double integrate_flight(const System& sys, typename System::State y, const Integ
         }
         continue;
       }
+      if constexpr (requires { sys.accept_trial(); }) sys.accept_trial();
       // A step shortened to land on a breakpoint says nothing about the next one's size.
       h_adaptive = at_breakpoint ? std::max(h_adaptive, h * factor) : h * factor;
       y1 = r.y;

@@ -106,6 +106,19 @@ LandingDispersion landing_dispersion(std::span<const Eigen::Vector2d> points) {
     d.covariance += r * r.transpose();
   }
   d.covariance /= n - 1.0;
+  return landing_dispersion(d.count, d.mean, d.covariance);
+}
+
+LandingDispersion landing_dispersion(int count, const Eigen::Vector2d& mean,
+                                     const Eigen::Matrix2d& covariance) {
+  if (count < 3 || !mean.allFinite() || !covariance.allFinite()) {
+    throw InputError("landing dispersion: expected at least 3 finite landing points, got " +
+                     std::to_string(count));
+  }
+  LandingDispersion d;
+  d.count = count;
+  d.mean = mean;
+  d.covariance = covariance;
   d.covariance(1, 0) = d.covariance(0, 1);
   const double levels[3] = {0.50, 0.95, 0.99};
   for (int i = 0; i < 3; ++i) d.ellipses[i] = dispersion_ellipse(d.mean, d.covariance, levels[i]);

@@ -52,6 +52,10 @@ struct LandingDispersion {
 /// Mean, covariance and ellipses of landing points [m]. Throws InputError for fewer than three
 /// points or a non-finite one.
 LandingDispersion landing_dispersion(std::span<const Eigen::Vector2d> points);
+/// The same from moments computed elsewhere (a Monte Carlo summary streams them): `count`
+/// points (at least three) of this mean [m] and unbiased covariance [m^2].
+LandingDispersion landing_dispersion(int count, const Eigen::Vector2d& mean,
+                                     const Eigen::Matrix2d& covariance);
 
 /// The fraction of the points within `radius` [m] of `center` [m] (on the circle counts as
 /// inside), with its Wilson 95 % interval. Throws InputError for no points, a non-finite point

@@ -379,6 +379,18 @@ std::vector<McSample> MonteCarloRunner::run(
     const std::vector<std::size_t>& indices, int threads,
     const std::function<void(const McSample&)>& on_done) const {
   std::vector<McSample> results(indices.size());
+  run_samples(indices, threads, on_done, &results);
+  return results;
+}
+
+void MonteCarloRunner::run_each(const std::vector<std::size_t>& indices, int threads,
+                                const std::function<void(const McSample&)>& on_done) const {
+  run_samples(indices, threads, on_done, nullptr);
+}
+
+void MonteCarloRunner::run_samples(const std::vector<std::size_t>& indices, int threads,
+                                   const std::function<void(const McSample&)>& on_done,
+                                   std::vector<McSample>* keep) const {
   std::mutex done_mutex;
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
@@ -391,22 +403,22 @@ std::vector<McSample> MonteCarloRunner::run(
     for (long k = 0; k < n; ++k) {
       if (stop.load(std::memory_order_relaxed)) continue;
       const std::size_t at = static_cast<std::size_t>(k);
-      results[at] = fly(indices[at], scratch);
+      McSample sample = fly(indices[at], scratch);
       if (on_done) {
         std::lock_guard<std::mutex> lock(done_mutex);
         if (stop.load(std::memory_order_relaxed)) continue;
         try {
-          on_done(results[at]);
+          on_done(sample);
         } catch (...) {
           // No exception may leave an OpenMP region: it is carried out after the loop.
           failure = std::current_exception();
           stop = true;
         }
       }
+      if (keep) (*keep)[at] = std::move(sample);
     }
   }
   if (failure) std::rethrow_exception(failure);
-  return results;
 }
 
 }  // namespace caliber

@@ -105,6 +105,10 @@ class MonteCarloRunner {
   /// samples not yet started are skipped and the exception is rethrown.
   std::vector<McSample> run(const std::vector<std::size_t>& indices, int threads,
                             const std::function<void(const McSample&)>& on_done) const;
+  /// The same without keeping the samples: each is handed to `on_done` only (memory does
+  /// not grow with the number of samples).
+  void run_each(const std::vector<std::size_t>& indices, int threads,
+                const std::function<void(const McSample&)>& on_done) const;
 
   const MonteCarloConfig& study() const { return study_; }
   const Config& design() const { return design_; }
@@ -132,6 +136,10 @@ class MonteCarloRunner {
   void draw(std::size_t index, Scratch& scratch, std::vector<double>& inputs,
             std::array<double, 6>& aero) const;
   McSample fly(std::size_t index, Scratch& scratch) const;
+  /// run and run_each: keeps the results in `keep` (by position in indices) when given.
+  void run_samples(const std::vector<std::size_t>& indices, int threads,
+                   const std::function<void(const McSample&)>& on_done,
+                   std::vector<McSample>* keep) const;
 
   Config design_;
   MonteCarloConfig study_;

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
@@ -28,6 +30,10 @@ namespace {
 const auto fixed = format_fixed;
 
 // The outputs ranked by what drives them, in print order.
+// The successful samples among the first this many are kept for the rank regression and
+// the landing map.
+constexpr std::size_t kKeptSamples = 20000;
+
 constexpr int kRanked[] = {kApogee,        kMaxSpeed,    kMaxAcceleration,
                            kRailExitSpeed, kApogeeSpeed, kMarginRailExit};
 
@@ -48,14 +54,6 @@ std::array<double, 12> statistic_values(const OutputStatistics& s) {
           s.mean - 3 * s.sd,
           s.mean + 3 * s.sd,
           s.standard_error};
-}
-
-double percentile(const std::vector<double>& sorted, double p) {
-  // Linear interpolation between closest ranks (Hyndman & Fan 1996, definition 7).
-  const double h = (static_cast<double>(sorted.size()) - 1.0) * p;
-  const std::size_t i = static_cast<std::size_t>(std::floor(h));
-  const std::size_t j = std::min(i + 1, sorted.size() - 1);
-  return sorted[i] + (h - static_cast<double>(i)) * (sorted[j] - sorted[i]);
 }
 
 std::vector<double> ranks(const std::vector<double>& x) {
@@ -90,6 +88,97 @@ double si_value(double written, double factor) {
   return x;
 }
 
+// One output's statistics, computed in passes over the values (in any order): the count,
+// extremes and exact sum first, then the exact sum of squared deviations, the histogram and
+// the percentiles' order statistics, then more passes until those are found.
+class StreamedOutput {
+ public:
+  void first(double v) {
+    ++count_;
+    min_ = std::min(min_, v);
+    max_ = std::max(max_, v);
+    sum_.add(v);
+  }
+  // After the first pass.
+  void prepare(int bins) {
+    mean_ = count_ > 0 ? sum_.value() / static_cast<double>(count_) : NAN;
+    if (count_ == 0) return;
+    std::vector<long> ranks;
+    for (double p : kPercentiles) {
+      const QuantileRanks q = quantile_ranks(count_, p);
+      ranks.push_back(q.below);
+      ranks.push_back(q.above);
+    }
+    order_.emplace(ranks, count_, min_, max_);
+    if (max_ > min_ && bins > 0) {
+      histogram_.low = min_;
+      histogram_.width = (max_ - min_) / bins;
+      histogram_.counts.assign(static_cast<std::size_t>(bins), 0);
+    }
+  }
+  void second(double v) {
+    squares_.add((v - mean_) * (v - mean_));
+    if (!histogram_.counts.empty()) {
+      const double bins = static_cast<double>(histogram_.counts.size());
+      const double i = std::floor((v - histogram_.low) / histogram_.width);
+      ++histogram_.counts[static_cast<std::size_t>(std::clamp(i, 0.0, bins - 1.0))];
+    }
+    ++histogram_.binned;
+    if (order_) order_->add(v);
+  }
+  void later(double v) {
+    if (order_ && !order_->done()) order_->add(v);
+  }
+  void end_pass() {
+    if (order_ && !order_->done()) order_->end_pass();
+  }
+  bool needs_pass() const { return order_ && !order_->done(); }
+  double mean() const { return mean_; }
+  long count() const { return count_; }
+
+  OutputStatistics result() const {
+    OutputStatistics s;
+    s.count = static_cast<int>(count_);
+    if (count_ == 0) return s;
+    s.mean = mean_;
+    s.sd = count_ > 1 ? std::sqrt(squares_.value() / static_cast<double>(count_ - 1)) : 0.0;
+    s.standard_error = s.sd / std::sqrt(static_cast<double>(count_));
+    s.min = min_;
+    s.max = max_;
+    double* at[] = {&s.p1, &s.p5, &s.p50, &s.p95, &s.p99};
+    for (std::size_t i = 0; i < std::size(kPercentiles); ++i) {
+      const QuantileRanks q = quantile_ranks(count_, kPercentiles[i]);
+      const double lo = order_->value(2 * i), hi = order_->value(2 * i + 1);
+      *at[i] = lo + q.weight * (hi - lo);
+    }
+    return s;
+  }
+  Histogram histogram() const { return histogram_; }
+
+ private:
+  static constexpr double kPercentiles[] = {0.01, 0.05, 0.50, 0.95, 0.99};
+  long count_ = 0;
+  double min_ = INFINITY, max_ = -INFINITY, mean_ = NAN;
+  ExactSum sum_, squares_;
+  std::optional<OrderStatistics> order_;
+  Histogram histogram_;
+};
+
+// Runs the passes of StreamedOutput over values that `each` hands out, as often as needed.
+template <class Each>
+StreamedOutput streamed(int bins, const Each& each) {
+  StreamedOutput s;
+  each([&](double v) { s.first(v); });
+  s.prepare(bins);
+  each([&](double v) { s.second(v); });
+  s.end_pass();
+  while (s.needs_pass()) {
+    each([&](double v) { s.later(v); });
+    s.end_pass();
+  }
+  return s;
+}
+
 struct LoadedStudy {
   MonteCarloConfig study;
   Config design;
@@ -117,9 +206,8 @@ LoadedStudy load_study(const ConfigSource& source, const std::vector<Override>& 
   return ls;
 }
 
-// The samples of a run: the earlier ones read back and the ones flown now, in index order.
+// How many samples a run flew and read back, and how long the flights took.
 struct FlownSamples {
-  std::vector<McSample> samples;
   std::size_t flown = 0, resumed = 0;
   double seconds = 0.0;
 };
@@ -194,52 +282,74 @@ FlownSamples fly_samples(
   const bool writer = settings.rank == 0;
   if (writer) make_output_dir(dir);
   const std::filesystem::path samples_file = dir / "samples.csv";
-  std::map<std::size_t, McSample> earlier;
   const std::filesystem::path id_file = dir / "samples.id";
   const std::string identity = samples_identity(runner);
+  const std::size_t total_samples = static_cast<std::size_t>(study.samples);
+  // Which samples the earlier run flew: one bit per sample, the rows themselves stay on disk.
+  std::vector<bool> earlier(total_samples, false);
+  FlownSamples out;
+  std::optional<OutputFile> stream;
+  CsvWriter head;
+  head.header(mc_samples_header(runner));
   if (settings.resume) {
     if (settings.ranks > 1) throw InputError("--resume runs in one process (not under mpirun)");
     check_samples_identity(id_file, identity);
-    earlier = read_mc_samples(samples_file, runner);
-    if (!earlier.empty() && earlier.rbegin()->first >= static_cast<std::size_t>(study.samples)) {
-      throw InputError(samples_file.string() + " holds sample " +
-                       std::to_string(earlier.rbegin()->first) + ", beyond this run's " +
-                       std::to_string(study.samples) +
-                       " samples: --resume continues the same study (give at least -n " +
-                       std::to_string(earlier.rbegin()->first + 1) + ")");
+    // The earlier rows are copied to a new file (header and rows as read back) that then
+    // replaces samples.csv, so that a row cut off by the interruption does not remain.
+    const std::filesystem::path part = dir / "samples.csv.part";
+    OutputFile copy(part);
+    copy.write(head.take());
+    std::error_code ec;
+    if (std::filesystem::exists(samples_file, ec)) {
+      for_each_mc_sample(samples_file, runner, [&](const McSample& s) {
+        if (s.index >= total_samples) {
+          throw InputError(samples_file.string() + " holds sample " + std::to_string(s.index) +
+                           ", beyond this run's " + std::to_string(study.samples) +
+                           " samples: --resume continues the same study (give at least -n " +
+                           std::to_string(s.index + 1) + ")");
+        }
+        earlier[s.index] = true;
+        ++out.resumed;
+        copy.write(mc_sample_row(runner, s) + "\n");
+      });
     }
+    copy.close();
+    std::filesystem::rename(part, samples_file, ec);
+    if (ec) throw OutputError(samples_file.string() + ": cannot be replaced: " + ec.message());
   }
   std::vector<std::size_t> indices;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(study.samples); ++i) {
+  for (std::size_t i = 0; i < total_samples; ++i) {
     if (i % static_cast<std::size_t>(settings.ranks) != static_cast<std::size_t>(settings.rank))
       continue;
-    if (earlier.count(i)) continue;
+    if (earlier[i]) continue;
     indices.push_back(i);
   }
-  // The file is written anew (header and the earlier rows) so that a row cut off by an
-  // interruption does not remain; rows then follow as samples finish.
-  std::optional<OutputFile> stream;
   if (writer) {
     write_text_file(id_file, identity);
-    stream.emplace(samples_file);
-    CsvWriter head;
-    head.header(mc_samples_header(runner));
-    std::string text = head.take();
-    for (const auto& [i, s] : earlier) text += mc_sample_row(runner, s) + "\n";
-    stream->write(text);
-    stream->flush();
+    if (settings.resume) {
+      stream.emplace(samples_file, OutputFile::Mode::append);
+    } else {
+      stream.emplace(samples_file);
+      stream->write(head.take());
+      stream->flush();
+    }
   }
   const bool show = settings.progress && writer && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
   long finished = 0;
   const long total = static_cast<long>(indices.size());
+  // Rows go to samples.csv as samples finish; nothing of a sample stays in memory (the
+  // statistics are computed from the file), except on the ranks of an MPI run, whose samples
+  // are gathered to the first.
+  std::vector<McSample> mine;
   const auto on_done = [&](const McSample& s) {
     ++finished;
     if (writer) {
       stream->write(mc_sample_row(runner, s) + "\n");
       if (finished % 256 == 0) stream->flush();
     }
+    if (gather) mine.push_back(s);
     const auto now = std::chrono::steady_clock::now();
     if (show && (std::chrono::duration<double>(now - last).count() > 0.25 || finished == total)) {
       last = now;
@@ -250,50 +360,42 @@ FlownSamples fly_samples(
       if (finished == total) std::fprintf(stderr, "\n");
     }
   };
-  std::vector<McSample> fresh = runner.run(indices, settings.threads, on_done);
-  FlownSamples out;
+  runner.run_each(indices, settings.threads, on_done);
   out.flown = indices.size();
-  out.resumed = earlier.size();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (gather) {
-    fresh = gather(std::move(fresh));
+    const std::vector<McSample> all = gather(std::move(mine));
     if (!writer) return out;
-    for (const McSample& s : fresh) {
+    for (const McSample& s : all) {
       if (s.index % static_cast<std::size_t>(settings.ranks) != 0) {
         stream->write(mc_sample_row(runner, s) + "\n");
       }
     }
   }
   if (writer) stream->close();
-  for (auto& [i, s] : earlier) out.samples.push_back(s);
-  out.samples.insert(out.samples.end(), fresh.begin(), fresh.end());
-  std::sort(out.samples.begin(), out.samples.end(),
-            [](const McSample& a, const McSample& b) { return a.index < b.index; });
   return out;
 }
 
 }  // namespace
 
 OutputStatistics output_statistics(std::vector<double> v) {
-  OutputStatistics s;
-  s.count = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  double sum = 0.0;
-  for (double x : v) sum += x;  // fixed order: sample index order
-  s.mean = sum / static_cast<double>(v.size());
-  double ss = 0.0;
-  for (double x : v) ss += (x - s.mean) * (x - s.mean);
-  s.sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
-  s.standard_error = s.sd / std::sqrt(static_cast<double>(v.size()));
-  std::sort(v.begin(), v.end());
-  s.min = v.front();
-  s.max = v.back();
-  s.p1 = percentile(v, 0.01);
-  s.p5 = percentile(v, 0.05);
-  s.p50 = percentile(v, 0.50);
-  s.p95 = percentile(v, 0.95);
-  s.p99 = percentile(v, 0.99);
-  return s;
+  return streamed(0,
+                  [&](const auto& f) {
+                    for (double x : v) f(x);
+                  })
+      .result();
+}
+
+Histogram histogram(const std::vector<double>& values, int bins) {
+  long no_value = 0;
+  for (double v : values) no_value += !std::isfinite(v);
+  Histogram h = streamed(std::max(bins, 0), [&](const auto& f) {
+                  for (double x : values) {
+                    if (std::isfinite(x)) f(x);
+                  }
+                }).histogram();
+  h.no_value = no_value;
+  return h;
 }
 
 Sensitivity rank_regression(const std::vector<std::vector<double>>& inputs,
@@ -335,47 +437,124 @@ std::string failure_kind(const std::string& reason) {
 
 McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& study,
                                 const std::vector<std::string>& input_names,
-                                const std::vector<McSample>& samples) {
+                                const McSampleSource& source) {
   McSummary m;
   m.design = design.name;
   m.study = study;
   m.input_names = input_names;
-  m.samples = static_cast<long>(samples.size());
-  // Statistics over the successful samples, in index order.
   const RequirementsConfig& req = design.requirements;
-  long ok = 0, apogee_ok = 0, margin_ok = 0, rail_ok = 0, all_ok = 0;
-  std::vector<std::vector<double>> out_values(kMcOutputCount), in_values(input_names.size());
-  for (const McSample& s : samples) {
+  // The statistics are computed in passes over the samples (they are read back from
+  // samples.csv, in whatever order they finished): sums are exact and order statistics found
+  // by narrowing (sim/statistics.hpp), so that the numbers do not depend on the order, and
+  // memory does not grow with the sample count. The first pass counts, sums and keeps the
+  // first samples for the rank regression and the landing map.
+  long ok = 0, apogee_ok = 0, margin_ok = 0, rail_ok = 0, all_ok = 0, landed = 0, within = 0;
+  std::array<StreamedOutput, kMcOutputCount> outputs;
+  std::array<long, kMcOutputCount> no_value{};
+  struct Kept {
+    std::size_t index;
+    std::vector<double> inputs;
+    std::array<double, std::size(kRanked)> ranked;
+  };
+  std::vector<Kept> kept;
+  std::vector<std::pair<std::size_t, Eigen::Vector2d>> kept_landings;
+  ExactSum landing_x, landing_y;
+  // A sample's value of output k in report units, as samples.csv holds it; NaN when it has
+  // none (a flight that ends at apogee has no landing values: they are not statistics).
+  const auto value = [](const McSample& s, int k) {
+    const double v = s.outputs[k] * mc_outputs()[k].factor;
+    return std::isfinite(v) ? v : NAN;
+  };
+  const auto landing_of = [](const McSample& s) {
+    return Eigen::Vector2d(s.outputs[kLandingDownrange], s.outputs[kLandingCrossrange]);
+  };
+  source([&](const McSample& s) {
+    ++m.samples;
     if (!s.ok) {
       ++m.failures[failure_kind(s.reason)];
-      continue;
+      return;
     }
     ++ok;
-    // In report units, the values of samples.csv: a resumed run computes from exactly these.
     for (int k = 0; k < kMcOutputCount; ++k) {
-      // A flight that ends at apogee has no landing values (nan): they are not statistics.
-      if (k >= kFirstLandingOutput && std::isnan(s.outputs[k])) continue;
-      out_values[static_cast<std::size_t>(k)].push_back(s.outputs[k] * mc_outputs()[k].factor);
+      const double v = value(s, k);
+      if (std::isfinite(v)) {
+        outputs[static_cast<std::size_t>(k)].first(v);
+      } else if (k < kFirstLandingOutput || !std::isnan(s.outputs[k])) {
+        ++no_value[static_cast<std::size_t>(k)];
+      }
     }
-    for (std::size_t j = 0; j < s.inputs.size() && j < in_values.size(); ++j)
-      in_values[j].push_back(s.inputs[j]);
+    if (s.index < kKeptSamples) {
+      Kept row{s.index, s.inputs, {}};
+      for (std::size_t r = 0; r < std::size(kRanked); ++r) row.ranked[r] = value(s, kRanked[r]);
+      kept.push_back(std::move(row));
+    }
     const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
     const bool mm = s.outputs[kMarginMin] >= req.static_margin_min &&
                     s.outputs[kMarginMax] <= req.static_margin_max.value_or(INFINITY);
     const bool r =
         !req.min_rail_exit_speed || s.outputs[kRailExitSpeed] >= *req.min_rail_exit_speed;
-    if (std::isfinite(s.outputs[kLandingDownrange])) {
-      m.landing_points.emplace_back(s.outputs[kLandingDownrange], s.outputs[kLandingCrossrange]);
+    const Eigen::Vector2d landing = landing_of(s);
+    if (landing.allFinite()) {
+      ++landed;
+      landing_x.add(landing.x());
+      landing_y.add(landing.y());
+      if (req.landing_radius) within += landing.norm() <= *req.landing_radius;
+      if (s.index < kKeptSamples) kept_landings.emplace_back(s.index, landing);
     }
     apogee_ok += a;
     margin_ok += mm;
     rail_ok += r;
     all_ok += a && mm && r;
-  }
+  });
   m.failed = m.samples - ok;
+  for (StreamedOutput& o : outputs) o.prepare(40);
+  // The second pass: squared deviations, histograms, the first narrowing; the covariances of
+  // the apogee and landing positions.
+  const Eigen::Vector2d apogee_mean(outputs[kApogeeDownrange].mean(),
+                                    outputs[kApogeeCrossrange].mean());
+  const Eigen::Vector2d landing_mean =
+      landed > 0 ? Eigen::Vector2d(landing_x.value() / landed, landing_y.value() / landed)
+                 : Eigen::Vector2d::Zero();
+  std::array<ExactSum, 3> apogee_cov, landing_cov;  // xx, xy, yy
+  long apogee_pairs = 0;
+  const auto add_cov = [](std::array<ExactSum, 3>& c, const Eigen::Vector2d& d) {
+    c[0].add(d.x() * d.x());
+    c[1].add(d.x() * d.y());
+    c[2].add(d.y() * d.y());
+  };
+  source([&](const McSample& s) {
+    if (!s.ok) return;
+    for (int k = 0; k < kMcOutputCount; ++k) {
+      const double v = value(s, k);
+      if (std::isfinite(v)) outputs[static_cast<std::size_t>(k)].second(v);
+    }
+    const Eigen::Vector2d apogee(value(s, kApogeeDownrange), value(s, kApogeeCrossrange));
+    if (apogee.allFinite()) {
+      ++apogee_pairs;
+      add_cov(apogee_cov, apogee - apogee_mean);
+    }
+    const Eigen::Vector2d landing = landing_of(s);
+    if (landing.allFinite()) add_cov(landing_cov, landing - landing_mean);
+  });
+  for (StreamedOutput& o : outputs) o.end_pass();
+  // More passes while a percentile's range still holds too many values to keep (one more
+  // for a million samples).
+  const auto needs_pass = [&] {
+    return std::any_of(outputs.begin(), outputs.end(),
+                       [](const StreamedOutput& o) { return o.needs_pass(); });
+  };
+  while (needs_pass()) {
+    source([&](const McSample& s) {
+      if (!s.ok) return;
+      for (int k = 0; k < kMcOutputCount; ++k) {
+        const double v = value(s, k);
+        if (std::isfinite(v)) outputs[static_cast<std::size_t>(k)].later(v);
+      }
+    });
+    for (StreamedOutput& o : outputs) o.end_pass();
+  }
   for (int k = 0; k < kMcOutputCount; ++k) {
-    m.statistics[static_cast<std::size_t>(k)] =
-        output_statistics(out_values[static_cast<std::size_t>(k)]);
+    m.statistics[static_cast<std::size_t>(k)] = outputs[static_cast<std::size_t>(k)].result();
   }
   const auto add = [&](const char* name, long met) {
     m.probabilities.push_back({name, met, wilson_interval(met, m.samples)});
@@ -387,18 +566,43 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   add("all requirements together", all_ok);
   // Flights to landing: P(landing within the radius of the site), a failed sample or one that
   // did not land counting as outside, as for the others.
-  if (req.landing_radius && !m.landing_points.empty()) {
-    long within = 0;
-    for (const Eigen::Vector2d& p : m.landing_points) within += p.norm() <= *req.landing_radius;
+  if (req.landing_radius && landed > 0) {
     m.probabilities.push_back(
         {"landing within " + format_number(*req.landing_radius) + " m of the site", within,
          wilson_interval(within, m.samples)});
   }
-  if (m.landing_points.size() >= 3) m.landing = landing_dispersion(m.landing_points);
-  for (int k : kRanked) {
+  const auto covariance = [](const std::array<ExactSum, 3>& c, long n) {
+    Eigen::Matrix2d cov;
+    cov << c[0].value(), c[1].value(), c[1].value(), c[2].value();
+    return Eigen::Matrix2d(cov / static_cast<double>(n - 1));
+  };
+  if (landed >= 3) {
+    m.landing =
+        landing_dispersion(static_cast<int>(landed), landing_mean, covariance(landing_cov, landed));
+  }
+  // The landing points of the first samples, in index order, for the map.
+  std::sort(kept_landings.begin(), kept_landings.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [i, p] : kept_landings) m.landing_points.push_back(p);
+  // What drives the spread: the rank regression on the successful samples among the first
+  // kKeptSamples (ranks need every value at once; SRRCs from 20 000 samples are known to
+  // about 0.01).
+  std::sort(kept.begin(), kept.end(),
+            [](const Kept& a, const Kept& b) { return a.index < b.index; });
+  m.sensitivity_samples = static_cast<long>(kept.size());
+  m.sensitivity_of_all = ok == m.sensitivity_samples;
+  for (std::size_t r = 0; r < std::size(kRanked); ++r) {
+    std::vector<std::vector<double>> in_values(input_names.size());
+    std::vector<double> y;
+    for (const Kept& row : kept) {
+      if (!std::isfinite(row.ranked[r])) continue;
+      y.push_back(row.ranked[r]);
+      for (std::size_t j = 0; j < in_values.size(); ++j)
+        in_values[j].push_back(j < row.inputs.size() ? row.inputs[j] : NAN);
+    }
     OutputDrivers d;
-    d.output = k;
-    d.sensitivity = rank_regression(in_values, out_values[static_cast<std::size_t>(k)]);
+    d.output = kRanked[r];
+    d.sensitivity = rank_regression(in_values, y);
     d.order.resize(d.sensitivity.srrc.size());
     std::iota(d.order.begin(), d.order.end(), 0);
     std::sort(d.order.begin(), d.order.end(), [&](std::size_t a, std::size_t b) {
@@ -407,17 +611,8 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
     m.drivers.push_back(std::move(d));
   }
   // Dispersion ellipses of the apogee position: 1, 2, 3 sigma of the sample covariance.
-  const auto& x = out_values[kApogeeDownrange];
-  const auto& y = out_values[kApogeeCrossrange];
-  if (x.size() > 2) {
-    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
-    const double my = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const Eigen::Vector2d d(x[i] - mx, y[i] - my);
-      cov += d * d.transpose();
-    }
-    cov /= static_cast<double>(x.size() - 1);
+  if (apogee_pairs > 2) {
+    const Eigen::Matrix2d cov = covariance(apogee_cov, apogee_pairs);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
     for (int s = 1; s <= 3; ++s) {
       std::vector<std::array<double, 2>> ring;
@@ -427,7 +622,7 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
             es.eigenvectors() *
             Eigen::Vector2d(s * std::sqrt(std::max(es.eigenvalues()[0], 0.0)) * std::cos(a),
                             s * std::sqrt(std::max(es.eigenvalues()[1], 0.0)) * std::sin(a));
-        ring.push_back({mx + p.x(), my + p.y()});
+        ring.push_back({apogee_mean.x() + p.x(), apogee_mean.y() + p.y()});
       }
       m.ellipses.push_back(std::move(ring));
     }
@@ -435,8 +630,9 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   // Histograms, with the requirement limits that apply to each output.
   for (int k = 0; k < kMcOutputCount; ++k) {
     Histogram& h = m.histograms[static_cast<std::size_t>(k)];
-    h = histogram(out_values[static_cast<std::size_t>(k)], 40);
+    h = outputs[static_cast<std::size_t>(k)].histogram();
     h.failed = m.failed;
+    h.no_value = no_value[static_cast<std::size_t>(k)];
     if (k == kApogee)
       h.band = {req.apogee - req.apogee_tolerance, req.apogee + req.apogee_tolerance};
     if (k == kMarginRailExit || k == kMarginMin || k == kMarginMax) {
@@ -448,31 +644,13 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   return m;
 }
 
-Histogram histogram(const std::vector<double>& values, int bins) {
-  Histogram h;
-  double lo = INFINITY, hi = -INFINITY;
-  for (double v : values) {
-    if (!std::isfinite(v)) {
-      ++h.no_value;
-      continue;
-    }
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  if (!(hi > lo) || bins < 1) {
-    h.binned = static_cast<long>(values.size()) - h.no_value;
-    return h;
-  }
-  h.low = lo;
-  h.width = (hi - lo) / bins;
-  h.counts.assign(static_cast<std::size_t>(bins), 0);
-  for (double v : values) {
-    if (!std::isfinite(v)) continue;
-    const double i = std::floor((v - lo) / h.width);
-    ++h.counts[static_cast<std::size_t>(std::clamp(i, 0.0, bins - 1.0))];
-    ++h.binned;
-  }
-  return h;
+McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& study,
+                                const std::vector<std::string>& input_names,
+                                const std::vector<McSample>& samples) {
+  return summarise_monte_carlo(design, study, input_names,
+                               [&](const std::function<void(const McSample&)>& visit) {
+                                 for (const McSample& s : samples) visit(s);
+                               });
 }
 
 std::string mc_histogram_csv(const Histogram& h) {
@@ -561,7 +739,12 @@ std::string format_mc_text(const McSummary& m) {
     }
   }
   out << "\n  what drives the spread (standardised rank regression coefficients; R^2 of the rank "
-         "fit)\n";
+         "fit"
+      << (m.sensitivity_of_all
+              ? std::string()
+              : "; on the " + std::to_string(m.sensitivity_samples) +
+                    " successful samples among the first " + std::to_string(kKeptSamples))
+      << ")\n";
   for (const OutputDrivers& d : m.drivers) {
     if (d.sensitivity.srrc.empty()) continue;
     std::string label = mc_outputs()[d.output].label;
@@ -641,6 +824,7 @@ std::string mc_summary_json(const McSummary& m) {
     sensitivity[mc_outputs()[d.output].column] = std::move(s);
   }
   j["sensitivity"] = std::move(sensitivity);
+  j["sensitivity_samples"] = m.sensitivity_samples;  // the successful ones ranked
   return json_text(j);
 }
 
@@ -721,30 +905,28 @@ std::string mc_sample_row(const MonteCarloRunner& runner, const McSample& s) {
   return row.str();
 }
 
-std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& file,
-                                                const MonteCarloRunner& runner) {
-  std::map<std::size_t, McSample> done;
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) return done;
+void for_each_mc_sample(const std::filesystem::path& file, const MonteCarloRunner& runner,
+                        const std::function<void(const McSample&)>& visit) {
   CsvReadOptions options;
   options.allow_cut_last_record = true;
-  std::vector<CsvRecord> records = read_csv_file(file, options);
-  if (records.empty()) return done;
+  CsvFileReader reader(file, options);
+  CsvRecord rec;
+  if (!reader.next(rec)) return;
   const std::vector<std::string> header = mc_samples_header(runner);
   std::vector<std::string> found;
-  for (const CsvField& f : records.front().fields) found.push_back(f.text);
-  if (found != header || !records.front().terminated) {
+  for (const CsvField& f : rec.fields) found.push_back(f.text);
+  if (found != header || !rec.terminated) {
     throw InputError(
         file.string() +
         ": its columns differ from this study's; --resume continues the same study only");
   }
-  // A last row without its line end was cut by the interruption: it is flown again.
-  if (records.size() > 1 && !records.back().terminated) records.pop_back();
   const std::size_t ni = runner.input_names().size();
-  for (std::size_t r = 1; r < records.size(); ++r) {
-    const CsvRecord& rec = records[r];
+  std::vector<bool> seen;  // one bit per sample index
+  McSample s;
+  while (reader.next(rec)) {
+    // A last row without its line end was cut by the interruption: it is flown again.
+    if (!rec.terminated) break;
     require_field_count(rec, header.size(), "the columns of the header");
-    McSample s;
     s.index = static_cast<std::size_t>(
         parse_integer(rec.fields[0].text, rec.fields[0].where, 0, 100000000, "a sample index"));
     const std::string& status = rec.fields[1].text;
@@ -759,6 +941,7 @@ std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& fil
       return s.ok ? csv_number(f, "a number (" + column + ")")
                   : csv_number_or_nan(f, "a number or nan (" + column + ")");
     };
+    s.inputs.clear();
     for (std::size_t i = 0; i < ni; ++i) {
       s.inputs.push_back(
           si_value(value(rec.fields[3 + i], header[3 + i]), runner.input_factors()[i]));
@@ -772,12 +955,14 @@ std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& fil
               : value(rec.fields[at], header[at]);
       s.outputs[k] = si_value(v, mc_outputs()[k].factor);
     }
-    if (!done.emplace(s.index, s).second) {
+    if (s.index >= seen.size()) seen.resize(std::max(2 * seen.size(), s.index + 1), false);
+    if (seen[s.index]) {
       throw InputError(rec.fields[0].where.describe() + ": sample " + std::to_string(s.index) +
                        " appears twice");
     }
+    seen[s.index] = true;
+    visit(s);
   }
-  return done;
 }
 
 std::string run_monte_carlo_study(
@@ -803,7 +988,12 @@ McRun run_monte_carlo_run(
   const MonteCarloRunner runner(design, study);
   const FlownSamples flown = fly_samples(runner, settings, dir, gather);
   if (settings.rank != 0) return {};
-  McSummary summary = summarise_monte_carlo(design, study, runner.input_names(), flown.samples);
+  // From the file: the samples flown and resumed alike, exactly as written.
+  const std::filesystem::path samples_file = dir / "samples.csv";
+  McSummary summary = summarise_monte_carlo(design, study, runner.input_names(),
+                                            [&](const std::function<void(const McSample&)>& visit) {
+                                              for_each_mc_sample(samples_file, runner, visit);
+                                            });
   summary.flown = flown.flown;
   summary.resumed = flown.resumed;
   summary.seconds = flown.seconds;

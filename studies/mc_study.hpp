@@ -82,13 +82,28 @@ struct McSummary {
   /// 101 (downrange, cross-range) points [m]; empty with fewer than 3 successful samples.
   std::vector<std::vector<std::array<double, 2>>> ellipses;
   std::array<Histogram, kMcOutputCount> histograms;  ///< 40 bins each
-  /// Landing points (downrange, cross-range) [m] of the successful samples flown to landing,
-  /// in index order, and their dispersion (with three points or more).
+  /// Landing points (downrange, cross-range) [m] of the successful samples among the first
+  /// 20 000 flown to landing, in index order (for the map), and the dispersion of all of them
+  /// (with three points or more).
   std::vector<Eigen::Vector2d> landing_points;
-  std::optional<LandingDispersion> landing;
+  std::optional<LandingDispersion> landing;  ///< of every sample that landed
+  /// The successful samples the drivers were ranked on: those among the first 20 000 (all of
+  /// them when sensitivity_of_all).
+  long sensitivity_samples = 0;
+  bool sensitivity_of_all = true;
 };
 
-/// The statistics of samples of `study` on `design` (their inputs named `input_names`).
+/// Hands every sample of a run to the visitor, in any order; called once per pass of the
+/// statistics (the samples are read back from samples.csv each time).
+using McSampleSource = std::function<void(const std::function<void(const McSample&)>&)>;
+
+/// The statistics of samples of `study` on `design` (their inputs named `input_names`), in
+/// passes over the source: exact sums and exact percentiles, the same for any order of the
+/// samples, in memory that does not grow with their number (sim/statistics.hpp).
+McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& study,
+                                const std::vector<std::string>& input_names,
+                                const McSampleSource& source);
+/// The same for samples in memory.
 McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& study,
                                 const std::vector<std::string>& input_names,
                                 const std::vector<McSample>& samples);
@@ -116,12 +131,13 @@ std::string mc_gnuplot_script(const McSummary& summary, std::size_t first_output
 /// samples.csv: its header and one sample's row (inputs and outputs in report units).
 std::vector<std::string> mc_samples_header(const MonteCarloRunner& runner);
 std::string mc_sample_row(const MonteCarloRunner& runner, const McSample& sample);
-/// Reads the rows of an earlier (interrupted) run of the same study back; the last row may
-/// be cut off by the interruption and is then dropped. Values were written in the shortest
-/// form that reads back exactly, so a resumed run ends with the same numbers. Throws
-/// InputError with file:line:column for anything else that is not such a row.
-std::map<std::size_t, McSample> read_mc_samples(const std::filesystem::path& file,
-                                                const MonteCarloRunner& runner);
+/// Reads the rows of samples.csv back one at a time (a run's own, for its statistics, or an
+/// interrupted one's, to resume it); the last row may be cut off by an interruption and is
+/// then dropped. Values were written in the shortest form that reads back exactly, so a
+/// resumed run ends with the same numbers. Throws InputError with file:line:column for
+/// anything else that is not such a row (a sample twice among them).
+void for_each_mc_sample(const std::filesystem::path& file, const MonteCarloRunner& runner,
+                        const std::function<void(const McSample&)>& visit);
 
 struct McRunSettings {
   std::optional<int> samples;

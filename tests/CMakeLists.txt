@@ -36,6 +36,7 @@ add_executable(caliber_tests
   test_rocket_config.cpp
   test_requirements.cpp
   test_schema.cpp
+  test_streaming_statistics.cpp
   test_turbulence.cpp
   test_units.cpp
   test_weather_config.cpp)

@@ -640,6 +640,17 @@ TEST_CASE("Leaving the tables is counted (clamp) or stops the flight (fail)", "[
       fly_6dof(RigidBodyVehicle::from_config(load_example_config()), Flight6DOptions{}).result;
   CHECK(ok.table_range_evaluations == 0);
   CHECK(ok.max_mach_beyond_tables == 0.0);
+  // Dormand-Prince: an accepted step beyond the grid stops the flight...
+  o.integrator.method = Integrator::dopri;
+  o.integrator.tolerance = 1e-4;
+  CHECK_THROWS_WITH(fly_6dof(v, o), Catch::Contains("policy is 'fail'"));
+  // ...a rejected trial does not: with the example's 5 m/s wind at a loose tolerance, the
+  // first trials after rail exit are too long for the weathercocking and reach angles the
+  // flight never does (issue 13); the accepted flight stays within the default grid.
+  const RigidBodyVehicle windy = RigidBodyVehicle::from_config(load_example_config());
+  const Flight6DResult loose = fly_6dof(windy, o).result;
+  CHECK(loose.flight.steps > 0);
+  CHECK(loose.flight.apogee == Approx(ok.flight.apogee).epsilon(2e-3));
 }
 
 TEST_CASE("Table files carry the static slopes; version-1 files derive them", "[tables]") {

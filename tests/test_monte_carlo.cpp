@@ -440,7 +440,8 @@ TEST_CASE("summary.json keeps a study name with quotes and non-ASCII text, and t
   // 5 samples and one input: too few for the rank regression (n >= k + 3 holds, so it exists).
   CHECK(j["sensitivity"]["apogee_m"].contains("motor.thrust"));
   // The same name in the samples file's CSV and the text stays readable.
-  CHECK_THAT(format_mc_text(summarise_monte_carlo(design, mc, runner.input_names(), {})),
+  CHECK_THAT(format_mc_text(
+                 summarise_monte_carlo(design, mc, runner.input_names(), std::vector<McSample>{})),
              Catch::Contains("study " + mc.name));
 }
 

@@ -1,5 +1,6 @@
 #include "lib/io/csv.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -100,8 +101,9 @@ std::vector<CsvRecord> parse_csv(std::string_view text, const std::string& file,
   std::vector<CsvRecord> records;
   const std::size_t n = text.size();
   std::size_t i = 0;
-  int line = 1, column = 1;
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") i = 3;  // a UTF-8 byte-order mark is not data
+  int line = options.first_line, column = 1;
+  // A UTF-8 byte-order mark is not data.
+  if (line == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
   auto here = [&] { return TextLocation{file, line, column}; };
   auto line_break_at = [&](std::size_t k) {
     return k < n && (text[k] == '\n' || (text[k] == '\r' && k + 1 < n && text[k + 1] == '\n'));
@@ -207,6 +209,38 @@ std::vector<CsvRecord> read_csv_file(const std::filesystem::path& path,
   text << in.rdbuf();
   if (in.bad()) throw InputError(path.string() + ": cannot read the file");
   return parse_csv(text.str(), path.string(), options);
+}
+
+CsvFileReader::CsvFileReader(const std::filesystem::path& path, const CsvReadOptions& options)
+    : in_(path, std::ios::binary), file_(path.string()), options_(options) {
+  if (!in_) throw InputError(file_ + ": cannot open the file");
+}
+
+bool CsvFileReader::next(CsvRecord& record) {
+  // A record is whole lines with an even count of double quotes (a quoted field may hold
+  // line breaks; a doubled quote counts two); it is then parsed as its own text.
+  while (true) {
+    const int first = line_;
+    text_.clear();
+    std::size_t quotes = 0;
+    bool ended = false;  // by a line break
+    while (std::getline(in_, more_)) {
+      ++line_;
+      quotes += static_cast<std::size_t>(std::count(more_.begin(), more_.end(), '"'));
+      text_ += more_;
+      ended = !in_.eof();
+      if (ended) text_ += '\n';
+      if (quotes % 2 == 0 || !ended) break;
+    }
+    if (in_.bad()) throw InputError(file_ + ": cannot read the file");
+    if (text_.empty()) return false;
+    CsvReadOptions piece = options_;
+    piece.first_line = first;
+    std::vector<CsvRecord> records = parse_csv(text_, file_, piece);
+    if (records.empty()) continue;  // a blank line, skipped
+    record = std::move(records.front());
+    return true;
+  }
 }
 
 double csv_number(const CsvField& field, std::string_view what) {

@@ -6,6 +6,7 @@
 // exactly (format_number) and read by parse_number, so that a malformed number is reported
 // with its file, line and column.
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -69,6 +70,8 @@ struct CsvReadOptions {
   /// A last record cut off inside a quoted field (a file interrupted while being written) comes
   /// back with terminated = false instead of being an error.
   bool allow_cut_last_record = false;
+  /// Line number of the text's first line (a piece of a longer file).
+  int first_line = 1;
 };
 
 /// Parses CSV text; `file` names it in messages. Throws InputError with file:line:column for
@@ -80,6 +83,25 @@ std::vector<CsvRecord> parse_csv(std::string_view text, const std::string& file,
 /// Reads and parses a file; throws InputError when it cannot be read.
 std::vector<CsvRecord> read_csv_file(const std::filesystem::path& path,
                                      const CsvReadOptions& options = {});
+
+/// Reads a CSV file one record at a time, in memory that does not grow with the file (a
+/// Monte Carlo's samples.csv may hold millions of rows). Records, locations and errors are
+/// those of read_csv_file.
+class CsvFileReader {
+ public:
+  /// Throws InputError when the file cannot be opened.
+  CsvFileReader(const std::filesystem::path& path, const CsvReadOptions& options = {});
+  /// The next record; false at the end of the file. Throws InputError as parse_csv does, and
+  /// when the file cannot be read.
+  bool next(CsvRecord& record);
+
+ private:
+  std::ifstream in_;
+  std::string file_;
+  CsvReadOptions options_;
+  int line_ = 1;  ///< of the next line to read
+  std::string text_, more_;
+};
 
 /// The field as a finite number; InputError "file:line:column: expected <what>, got '...'".
 double csv_number(const CsvField& field, std::string_view what = "a number");
