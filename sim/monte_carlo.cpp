@@ -88,6 +88,16 @@ const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
 
 MonteCarloRunner::MonteCarloRunner(const Config& design, const MonteCarloConfig& study)
     : design_(design), study_(study) {
+  // A study that varies wind.heading (toward, from the rail's direction) on a design that
+  // gives its wind's direction as `from` (true north): the design's direction becomes the
+  // same heading, which the samples then vary (the framework's studies fit either form).
+  const bool heading_sampled =
+      std::any_of(study.parameters.begin(), study.parameters.end(),
+                  [](const UncertainParameter& p) { return p.path == "wind.heading"; });
+  if (heading_sampled && design_.wind.from && design_.wind.model != WindModelKind::profile) {
+    design_.wind.heading = design_.wind.launch_heading(design_.rail.azimuth);
+    design_.wind.from.reset();
+  }
   Config sim = design;
   sim.simulation.integrator = study.integrator;
   sim.simulation.tolerance = study.tolerance;
@@ -178,6 +188,11 @@ void MonteCarloRunner::draw(std::size_t index, Scratch& scratch, std::vector<dou
     Distribution d = study_.parameters[k].distribution;
     if (d.mean_is_nominal) d.a = s.nominal;
     if (d.sd_is_relative) d.b *= std::abs(d.a);
+    if (d.bounds_are_relative) {
+      const double lo = s.nominal * (1.0 + d.a), hi = s.nominal * (1.0 + d.b);
+      d.a = std::min(lo, hi);
+      d.b = std::max(lo, hi);
+    }
     const double v = d.sample(rng);
     inputs.push_back(v);
     switch (s.target) {
@@ -202,6 +217,17 @@ void MonteCarloRunner::draw(std::size_t index, Scratch& scratch, std::vector<dou
     }
   }
   if (cd_sampled_) c.aero.drag = DragCurve::constant(c.aero.cd);
+  // The framework's wind speed N(0, 2.3 m/s) draws negative speeds: the same wind blowing the
+  // other way (every law scales with its speed), so that a law that wants a speed >= 0 (the
+  // power law's and the logarithmic law's reference) flies it too. The input keeps the draw.
+  if (c.wind.speed < 0.0 && c.wind.model != WindModelKind::profile) {
+    c.wind.speed = -c.wind.speed;
+    if (c.wind.from) {
+      c.wind.from = std::fmod(*c.wind.from + kPi, 2 * kPi);
+    } else {
+      c.wind.heading += kPi;
+    }
+  }
   aero = {1, 1, 1, 1, 1, 1};
   if (study_.aero_error) {
     for (double& f : aero) {

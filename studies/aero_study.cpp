@@ -310,17 +310,21 @@ FinSizingResult compute_fin_sizing(const ConfigSource& source,
     r.wind_rail_exit.push_back(std::move(block));
   }
   // The design's rail-exit speed from the 2DOF, and the largest wind that keeps the lower bound
-  // (the margin falls as the wind grows: bisection on [0, 50] m/s).
+  // (the margin falls as the wind grows: bisection up to the wind of a 30 deg angle of attack
+  // at rail exit, the end of the aerodynamic model's range; beyond it the answer would be
+  // the model's extrapolation, so the study says "beyond" instead).
   const FlightResult flight = fly_2dof(c).result;
   r.rail_exit_speed = flight.rail_exit_speed;
   r.configured_rail_margin = flight.static_margin_rail_exit;
   const double v_exit = flight.rail_exit_speed;
+  const double wind_limit = v_exit * std::tan(deg_to_rad(30.0));
   if (rail_margin(0.0, v_exit) < r.lower) {
     r.max_wind = 0.0;
-  } else if (rail_margin(50.0, v_exit) >= r.lower) {
-    r.max_wind = 50.0;
+  } else if (rail_margin(wind_limit, v_exit) >= r.lower) {
+    r.max_wind = wind_limit;
+    r.max_wind_beyond = true;
   } else {
-    double lo = 0.0, hi = 50.0;
+    double lo = 0.0, hi = wind_limit;
     for (int i = 0; i < 60; ++i) {
       const double mid = 0.5 * (lo + hi);
       (rail_margin(mid, v_exit) >= r.lower ? lo : hi) = mid;
@@ -364,7 +368,11 @@ std::string format_fin_sizing_text(const FinSizingResult& r) {
       << "at Mach 0.8 empty " << fmt("%.2f", r.margin_empty_08) << " cal\n"
       << "  rail-exit speed " << fmt("%.2f", r.rail_exit_speed)
       << " m/s: the largest 90-degree wind keeping SM >= " << r.lower << " cal at rail exit is "
-      << fmt("%.2f", r.max_wind) << " m/s (configured wind " << r.configured_wind << " m/s gives "
+      << (r.max_wind_beyond ? "beyond " : "") << fmt("%.2f", r.max_wind) << " m/s"
+      << (r.max_wind_beyond ? " (30 deg of angle of attack, the end of the aerodynamic model's "
+                              "range, where the search stops)"
+                            : "")
+      << " (configured wind " << r.configured_wind << " m/s gives "
       << fmt("%.2f", r.configured_rail_margin) << " cal)\n";
   if (std::isnan(r.size_min)) {
     out << "  no fin size in ["

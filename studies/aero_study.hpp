@@ -99,6 +99,10 @@ DatcomComparison compare_with_datcom(const Config& config, const std::string& fo
 /// The fin-sizing study's data and findings.
 struct FinSizingResult {
   double max_wind = 0.0;  ///< [m/s] largest 90-degree wind with SM >= lower bound at rail exit
+  /// The margin holds up to the wind that puts the rail exit at 30 deg of angle of attack,
+  /// where the search stops (the end of the aerodynamic model's range): max_wind is that
+  /// wind, a lower bound.
+  bool max_wind_beyond = false;
   double rail_exit_speed = 0.0;           ///< [m/s] the design's, from the 2DOF flight
   double size_min = 0.0, size_max = 0.0;  ///< [m] fin sizes D keeping 1 <= SM <= 2 (NaN: none)
   std::string text;                       ///< printed summary

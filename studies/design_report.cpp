@@ -125,7 +125,8 @@ std::string base64(const std::string& bytes) {
 MonteCarloConfig default_robustness_study(const Config& c) {
   // docs/models.md, Monte Carlo group 4, with the spreads taken relative to the framework's
   // nominal values so that they carry over to another design: impulse sd 5 %, thrust
-  // U(-18 %, +17 %) (1400-2000 N about 1706 N), inertias 10 %.
+  // U(-18 %, +17 %) (1400-2000 N about 1706 N), inertias 10 %. studies/mc_everything.yaml
+  // is the same study as a file (test_monte_carlo holds them equal).
   MonteCarloConfig mc;
   mc.name = "everything";
   mc.samples = c.monte_carlo ? c.monte_carlo->samples : 20000;
@@ -156,10 +157,11 @@ MonteCarloConfig default_robustness_study(const Config& c) {
   }
   mc.parameters.push_back(parameter("rocket.mass.cg.loaded", normal(0.021)));
   mc.parameters.push_back(parameter("rocket.mass.cg.empty", normal(0.021)));
-  mc.parameters.push_back(parameter("motor.total_impulse", normal(0.05 * c.motor.total_impulse())));
-  const double t = c.motor.average_thrust();
-  mc.parameters.push_back(parameter("motor.thrust", {DistributionKind::uniform, t * 1400.0 / 1706.0,
-                                                     t * 2000.0 / 1706.0, 0.0, 0.0}));
+  mc.parameters.push_back(parameter("motor.total_impulse", relative(0.05)));
+  Distribution thrust{DistributionKind::uniform, 1400.0 / 1706.0 - 1.0, 2000.0 / 1706.0 - 1.0, 0.0,
+                      0.0};
+  thrust.bounds_are_relative = true;
+  mc.parameters.push_back(parameter("motor.thrust", thrust));
   mc.aero_error = Distribution{DistributionKind::uniform, -0.3, 0.3, 0.0, 0.0};
   return mc;
 }

@@ -8,5 +8,7 @@ monte_carlo:
   model: 6dof
   nominal: {wind.speed: 0}
   parameters:
-    motor.thrust: {distribution: uniform, min: 1400 N, max: 2000 N}
-    motor.total_impulse: {distribution: normal, mean: 7848 N s, sd: 400 N s}
+    # About the design's own motor: 1400-2000 N about the framework's 1706 N, 400 N s of
+    # its 7848 N s.
+    motor.thrust: {distribution: uniform, relative_min: -0.17936694021101995, relative_max: 0.17233294255568588}
+    motor.total_impulse: {distribution: normal, relative_sd: 0.051}

@@ -428,6 +428,8 @@ Sensitivity rank_regression(const std::vector<std::vector<double>>& inputs,
 
 std::string failure_kind(const std::string& reason) {
   std::string why = reason.substr(0, reason.find(" (t ="));
+  // "expected a speed >= 0 m/s, got -0.02": one kind, whatever the value.
+  why = why.substr(0, why.find(", got "));
   const auto colon = why.find(':');
   if (why.rfind("the rocket tumbles", 0) == 0 && colon != std::string::npos)
     why = why.substr(0, colon);

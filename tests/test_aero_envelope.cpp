@@ -682,3 +682,24 @@ TEST_CASE("Table files carry the static slopes; version-1 files derive them", "[
   CHECK(derived.slopes(0.5).clm_alpha == Approx(t.slopes(0.5).clm_alpha).epsilon(0.02));
   CHECK(derived.slopes(0.5).cll_delta == 0.0);
 }
+
+TEST_CASE("The fin study's largest launch wind stops at the model's 30 degrees and says so",
+          "[aero][fins]") {
+  // The example keeps SM >= 1 cal at rail exit at every wind to 30 deg of angle of attack:
+  // the study reports the search's end as a lower bound, in words, not as the answer. With a
+  // 1.8 cal lower bound (the example keeps 1.70 cal at rail exit in its 5 m/s wind) the
+  // bisection finds a wind below 5 m/s, and says it plainly.
+  const FinSizingResult r =
+      run_fin_sizing(ConfigSource::example(), {}, caliber::testing::scratch_dir("fins"));
+  CHECK(r.max_wind_beyond);
+  CHECK(r.max_wind == Approx(r.rail_exit_speed * std::tan(deg_to_rad(30.0))).epsilon(1e-12));
+  CHECK_THAT(r.text, Catch::Contains("is beyond") &&
+                         Catch::Contains("the end of the aerodynamic model's range"));
+  const FinSizingResult strict =
+      run_fin_sizing(ConfigSource::example(), {{"requirements.static_margin_min", "1.8"}},
+                     caliber::testing::scratch_dir("fins-strict"));
+  CHECK_FALSE(strict.max_wind_beyond);
+  CHECK(strict.max_wind > 0.0);
+  CHECK(strict.max_wind < 5.0);
+  CHECK_THAT(strict.text, !Catch::Contains("is beyond"));
+}

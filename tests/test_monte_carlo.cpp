@@ -18,6 +18,7 @@
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
 #include "sim/monte_carlo.hpp"
+#include "studies/design_report.hpp"
 #include "studies/mc_study.hpp"
 #include "tests/scratch.hpp"
 
@@ -144,6 +145,108 @@ TEST_CASE("A relative sd is a fraction of the design's own value when drawn", "[
   const double sd = std::sqrt(s2 / mc.samples - mean * mean);
   CHECK(mean == Approx(nominal).epsilon(5 * 0.1 / std::sqrt(mc.samples)));
   CHECK(sd == Approx(0.1 * nominal).epsilon(0.05));
+}
+
+TEST_CASE("A relative uniform spans its fractions of the design's own value", "[mc]") {
+  // The framework's thrust U(1400 N, 2000 N) about its 1706 N, as fractions (-17.9 %, +17.2 %),
+  // on a design that flies 2000 N: 400 draws fill the range to within 1 % of its width at
+  // either end (the chance of missing one end's 1 % is 0.99^400 = 2 %, the seed is fixed), and
+  // none leaves it; absolute ends (or the framework's) would be far off.
+  const Config design = load_example_config({{"motor.thrust", "2000 N"}});
+  MonteCarloConfig mc;
+  mc.samples = 400;
+  Distribution d{DistributionKind::uniform, 1400.0 / 1706.0 - 1.0, 2000.0 / 1706.0 - 1.0, 0, 0};
+  d.bounds_are_relative = true;
+  mc.parameters.push_back({"motor.thrust", d, Quantity::force, "N"});
+  const MonteCarloRunner runner(design, mc);
+  const double lo = 2000.0 * 1400.0 / 1706.0, hi = 2000.0 * 2000.0 / 1706.0;
+  double min = INFINITY, max = -INFINITY;
+  for (int i = 0; i < mc.samples; ++i) {
+    std::vector<double> inputs;
+    std::array<double, 6> aero{};
+    runner.sample_config(static_cast<std::size_t>(i), inputs, aero);
+    min = std::min(min, inputs[0]);
+    max = std::max(max, inputs[0]);
+  }
+  CHECK(min >= lo);
+  CHECK(max <= hi);
+  CHECK(min < lo + 0.01 * (hi - lo));
+  CHECK(max > hi - 0.01 * (hi - lo));
+  CHECK_THAT(d.describe(1.0, "N"), Catch::Contains("U(-17.9367 %, +17.2333 %) of nominal"));
+}
+
+TEST_CASE("The framework's wind study fits a design whose wind is a power law from north", "[mc]") {
+  // NDRT 2020 (examples/): a power-law wind given as `from` (true north). The study's heading
+  // (toward, from the rail's direction) replaces that direction, and a negative speed of
+  // N(0, 2.3 m/s) is the same wind blowing the other way (the power law takes speeds >= 0):
+  // every sample flies.
+  const Config design =
+      load_config_file(std::string(CALIBER_SOURCE_DIR) + "/examples/ndrt_2020.yaml");
+  REQUIRE(design.wind.from.has_value());
+  MonteCarloConfig mc = load_study_file(std::string(CALIBER_SOURCE_DIR) + "/studies/mc_wind.yaml");
+  mc.samples = 60;
+  mc.model = FlightModel::point_mass_2dof;
+  const MonteCarloRunner runner(design, mc);
+  int negative = 0;
+  for (std::size_t i = 0; i < 60; ++i) {
+    std::vector<double> inputs;
+    std::array<double, 6> aero{};
+    const Config c = runner.sample_config(i, inputs, aero);
+    REQUIRE(inputs.size() == 2);
+    CHECK_FALSE(c.wind.from.has_value());
+    CHECK(c.wind.speed == std::abs(inputs[0]));
+    CHECK(c.wind.heading == Approx(inputs[0] < 0 ? inputs[1] + kPi : inputs[1]).margin(1e-12));
+    negative += inputs[0] < 0;
+    const McSample s = runner.run_sample(i);
+    INFO(s.reason);
+    CHECK(s.ok);
+  }
+  CHECK(negative > 15);  // about half of 60
+}
+
+TEST_CASE("studies/mc_everything.yaml is the study design and mc fly without one", "[mc]") {
+  const MonteCarloConfig file = everything(20000);
+  const MonteCarloConfig built = default_robustness_study(load_example_config());
+  REQUIRE(file.parameters.size() == built.parameters.size());
+  for (std::size_t i = 0; i < file.parameters.size(); ++i) {
+    const Distribution &a = file.parameters[i].distribution, &b = built.parameters[i].distribution;
+    INFO(file.parameters[i].path);
+    CHECK(file.parameters[i].path == built.parameters[i].path);
+    CHECK(a.kind == b.kind);
+    CHECK(a.mean_is_nominal == b.mean_is_nominal);
+    CHECK(a.sd_is_relative == b.sd_is_relative);
+    CHECK(a.bounds_are_relative == b.bounds_are_relative);
+    // Degrees converted to radians in another order may differ in the last bit.
+    CHECK(a.a == Approx(b.a).margin(1e-15));
+    CHECK(a.b == Approx(b.b).margin(1e-15));
+  }
+  REQUIRE(file.aero_error);
+  CHECK(*file.aero_error == *built.aero_error);
+  CHECK(file.seed == built.seed);
+}
+
+TEST_CASE("A uniform takes absolute or relative ends, and the aerodynamic error absolute ones",
+          "[mc][config]") {
+  const auto study = [](const std::string& text) {
+    const std::string file = (caliber::testing::scratch_dir("uniform") / "s.yaml").string();
+    std::ofstream(file) << text;
+    return load_study_file(file);
+  };
+  CHECK_THROWS_WITH(study("monte_carlo:\n  parameters:\n    motor.thrust: {distribution: "
+                          "uniform, min: 1400 N, relative_max: 0.1}\n"),
+                    Catch::Contains("give min and max, or relative_min and relative_max"));
+  CHECK_THROWS_WITH(
+      study("monte_carlo:\n  parameters:\n    motor.thrust: {distribution: "
+            "uniform, relative_min: 0.1, relative_max: -0.1}\n"),
+      Catch::Contains("relative_max") && Catch::Contains("must not be less than relative_min"));
+  CHECK_THROWS_WITH(study("monte_carlo:\n  aero_error: {distribution: uniform, relative_min: "
+                          "-0.3, relative_max: 0.3}\n"),
+                    Catch::Contains("the aerodynamic error is a fraction already"));
+  const MonteCarloConfig ok = study(
+      "monte_carlo:\n  parameters:\n    motor.thrust: {distribution: uniform, relative_min: "
+      "-0.2, relative_max: 0.1}\n");
+  CHECK(ok.parameters.at(0).distribution.bounds_are_relative);
+  CHECK(ok.parameters.at(0).distribution.a == -0.2);
 }
 
 TEST_CASE("Statistics: percentiles, standard error and Wilson intervals", "[mc]") {

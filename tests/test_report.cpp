@@ -64,13 +64,17 @@ TEST_CASE("The default robustness study is the framework's group 4 about the des
       CHECK(p.distribution.b == Approx(0.1));
     }
     if (p.path == "motor.thrust") {
-      // U(1400, 2000) N about the framework's 1706 N.
-      CHECK(p.distribution.a == Approx(1400.0).epsilon(1e-12));
-      CHECK(p.distribution.b == Approx(2000.0).epsilon(1e-12));
+      // U(1400, 2000) N about the framework's 1706 N, as fractions of the design's thrust.
+      const double t = c.motor.average_thrust();
+      CHECK(p.distribution.bounds_are_relative);
+      CHECK(t * (1 + p.distribution.a) == Approx(1400.0 * t / 1706.0).epsilon(1e-12));
+      CHECK(t * (1 + p.distribution.b) == Approx(2000.0 * t / 1706.0).epsilon(1e-12));
     }
     if (p.path == "motor.total_impulse") {
       CHECK(p.distribution.mean_is_nominal);
-      CHECK(p.distribution.b == Approx(392.38).epsilon(1e-3));  // 5 % of 7847.6 (framework: 393)
+      CHECK(p.distribution.sd_is_relative);
+      // 5 % of 7847.6 N s (framework: 393 of 7848).
+      CHECK(p.distribution.b * c.motor.total_impulse() == Approx(392.38).epsilon(1e-3));
     }
   }
 }

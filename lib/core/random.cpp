@@ -69,7 +69,12 @@ std::string Distribution::describe(double k, const std::string& unit) const {
       s << "N(" << a / k << ", " << b / k << ")" << u;
       break;
     case DistributionKind::uniform:
-      s << "U(" << a / k << ", " << b / k << ")" << u;
+      if (bounds_are_relative) {
+        s << "U(" << std::showpos << 100.0 * a << " %, " << 100.0 * b << " %" << std::noshowpos
+          << ") of nominal";
+      } else {
+        s << "U(" << a / k << ", " << b / k << ")" << u;
+      }
       break;
     case DistributionKind::truncated_normal:
       s << "N(" << a / k << ", " << b / k << ") in [" << c / k << ", " << d / k << "]" << u;

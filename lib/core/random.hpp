@@ -32,6 +32,9 @@ struct Distribution {
                                               ///< max | min mode max | median sigma
   bool mean_is_nominal = false;  ///< normal / truncated normal without a mean: the design's value
   bool sd_is_relative = false;   ///< b is a fraction of the mean (relative_sd), not an sd
+  /// uniform: a and b are fractions of the design's value, the ends nominal (1 + a) and
+  /// nominal (1 + b) (relative_min, relative_max: a spread that carries over to another design).
+  bool bounds_are_relative = false;
   /// One draw (lib/core/random.cpp).
   double sample(SampleRandom& rng) const;
   std::string describe(double unit_factor, const std::string& unit) const;

@@ -963,9 +963,32 @@ void describe_distribution(ConfigVisitor& v, Distribution& d, const FieldInfo& v
     v.require(d.d > d.c, "max", "must be greater than min");
   });
   v.when(d.kind == DistributionKind::uniform, "distribution is uniform", [&] {
-    q("min", "lower end", d.a);
-    q("max", "upper end", d.b);
-    v.require(d.b >= d.a, "max", "must not be less than min");
+    // Absolute ends, or ends relative to the design's value (-0.18 and 0.17: from 18 % below
+    // it to 17 % above).
+    std::optional<double> lo, hi, rlo, rhi;
+    (d.bounds_are_relative ? rlo : lo) = d.a;
+    (d.bounds_are_relative ? rhi : hi) = d.b;
+    v.optional_quantity({"min", "lower end (or relative_min)", value.quantity, value.unit}, lo);
+    v.optional_quantity({"max", "upper end (or relative_max)", value.quantity, value.unit}, hi);
+    v.optional_quantity({"relative_min",
+                         "lower end as a fraction of the design's value, added to 1 (-0.18: 18 % "
+                         "below it; or min)",
+                         Quantity::dimensionless, "", closed(-10.0, 10.0)},
+                        rlo);
+    v.optional_quantity({"relative_max", "upper end as a fraction of the design's value (or max)",
+                         Quantity::dimensionless, "", closed(-10.0, 10.0)},
+                        rhi);
+    if (v.reading()) {
+      const bool absolute = lo || hi, relative = rlo || rhi;
+      v.require(absolute != relative && (absolute ? lo && hi : rlo && rhi), "min",
+                "give min and max, or relative_min and relative_max");
+      d.bounds_are_relative = relative;
+      d.a = absolute ? lo.value_or(kNaN) : rlo.value_or(kNaN);
+      d.b = absolute ? hi.value_or(kNaN) : rhi.value_or(kNaN);
+      v.require(d.b >= d.a, d.bounds_are_relative ? "relative_max" : "max",
+                d.bounds_are_relative ? "must not be less than relative_min"
+                                      : "must not be less than min");
+    }
   });
   v.when(d.kind == DistributionKind::triangular, "distribution is triangular", [&] {
     q("min", "lower end", d.a);
@@ -1052,6 +1075,13 @@ void describe(ConfigVisitor& v, MonteCarloConfig& mc) {
                     "its own (1 + e) per sample"},
                    mc.aero_error, [](ConfigVisitor& v, Distribution& d) {
                      describe_distribution(v, d, {"e", "", Quantity::dimensionless, ""});
+                     // e has no design value to be relative to.
+                     if (v.reading()) {
+                       v.require(!d.bounds_are_relative, "relative_min",
+                                 "the aerodynamic error is a fraction already: give min and max");
+                       v.require(!d.mean_is_nominal && !d.sd_is_relative, "mean",
+                                 "the aerodynamic error has no design value: give mean and sd");
+                     }
                    });
 }
 
