@@ -86,6 +86,38 @@ const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
   return outputs;
 }
 
+McRequirements::McRequirements(const RequirementsConfig& r) : r_(r) {
+  names_ = {"apogee within the band", "static margin within the band over the ascent"};
+  owner_ = {0, 0, 1};
+  if (r.static_margin_max) owner_.push_back(1);
+  if (r.min_rail_exit_speed) {
+    names_.push_back("rail-exit speed above the minimum");
+    owner_.push_back(2);
+  }
+}
+
+void McRequirements::margins(const std::array<double, kMcOutputCount>& o, double* out) const {
+  // The apogee's two edges: (tol - (t - a)) >= 0 and (tol - (a - t)) >= 0 together are exactly
+  // |a - t| <= tol (a - t and t - a are exact negatives of each other in IEEE arithmetic).
+  const double tol = r_.apogee_tolerance, a = o[kApogee], t = r_.apogee;
+  std::size_t k = 0;
+  out[k++] = (tol - (t - a)) / tol;
+  out[k++] = (tol - (a - t)) / tol;
+  out[k++] = o[kMarginMin] - r_.static_margin_min;  // [cal]
+  if (r_.static_margin_max) out[k++] = *r_.static_margin_max - o[kMarginMax];
+  if (r_.min_rail_exit_speed) {
+    const double v = *r_.min_rail_exit_speed;
+    out[k++] = (o[kRailExitSpeed] - v) / (v > 0.0 ? v : 1.0);
+  }
+}
+
+bool McRequirements::met(std::size_t i, const double* margins) const {
+  for (std::size_t k = 0; k < owner_.size(); ++k) {
+    if (owner_[k] == i && !(margins[k] >= 0.0)) return false;
+  }
+  return true;
+}
+
 MonteCarloRunner::MonteCarloRunner(const Config& design, const MonteCarloConfig& study)
     : design_(design), study_(study) {
   Config sim = design;

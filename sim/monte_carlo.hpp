@@ -60,6 +60,33 @@ struct McSample {
   std::array<double, kMcOutputCount> outputs{};  ///< SI; NaN where the flight gave none
 };
 
+/// The requirements a Monte Carlo sample is graded on (requirements.*): the one definition that
+/// `caliber mc`'s probabilities and the max-probability objective (optimize/robust.hpp) share.
+/// Each requirement is one or more scaled margins, >= 0 where it is met: the apogee's distance
+/// inside each edge of its band in tolerances, the static margin over the ascent inside its
+/// band in calibers, the rail-exit speed above its minimum relative to it.
+class McRequirements {
+ public:
+  explicit McRequirements(const RequirementsConfig& requirements);
+  /// Requirements, in print order: "apogee within the band", "static margin within the band
+  /// over the ascent", "rail-exit speed above the minimum" (when one is required).
+  std::size_t size() const { return names_.size(); }
+  const std::string& name(std::size_t i) const { return names_[i]; }
+  std::size_t margin_count() const { return owner_.size(); }
+  /// The requirement margin k belongs to.
+  std::size_t owner(std::size_t k) const { return owner_[k]; }
+  /// The margin_count() scaled margins of a successful sample's outputs (SI) into `out`.
+  void margins(const std::array<double, kMcOutputCount>& outputs, double* out) const;
+  /// Whether requirement i is met by margins from margins(): each of its margins >= 0 (a NaN
+  /// margin is not met).
+  bool met(std::size_t i, const double* margins) const;
+
+ private:
+  RequirementsConfig r_;
+  std::vector<std::string> names_;
+  std::vector<std::size_t> owner_;
+};
+
 class MonteCarloRunner {
  public:
   /// `design` is the configuration with the study's nominal changes applied. Every sampled

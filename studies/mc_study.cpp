@@ -343,7 +343,10 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   m.samples = static_cast<long>(samples.size());
   // Statistics over the successful samples, in index order.
   const RequirementsConfig& req = design.requirements;
-  long ok = 0, apogee_ok = 0, margin_ok = 0, rail_ok = 0, all_ok = 0;
+  const McRequirements graded(req);
+  std::vector<double> margins(graded.margin_count());
+  std::vector<long> met(graded.size(), 0);
+  long ok = 0, all_ok = 0;
   std::vector<std::vector<double>> out_values(kMcOutputCount), in_values(input_names.size());
   for (const McSample& s : samples) {
     if (!s.ok) {
@@ -359,31 +362,28 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
     }
     for (std::size_t j = 0; j < s.inputs.size() && j < in_values.size(); ++j)
       in_values[j].push_back(s.inputs[j]);
-    const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
-    const bool mm = s.outputs[kMarginMin] >= req.static_margin_min &&
-                    s.outputs[kMarginMax] <= req.static_margin_max.value_or(INFINITY);
-    const bool r =
-        !req.min_rail_exit_speed || s.outputs[kRailExitSpeed] >= *req.min_rail_exit_speed;
+    graded.margins(s.outputs, margins.data());
+    bool all = true;
+    for (std::size_t i = 0; i < graded.size(); ++i) {
+      const bool m_i = graded.met(i, margins.data());
+      met[i] += m_i;
+      all = all && m_i;
+    }
+    all_ok += all;
     if (std::isfinite(s.outputs[kLandingDownrange])) {
       m.landing_points.emplace_back(s.outputs[kLandingDownrange], s.outputs[kLandingCrossrange]);
     }
-    apogee_ok += a;
-    margin_ok += mm;
-    rail_ok += r;
-    all_ok += a && mm && r;
   }
   m.failed = m.samples - ok;
   for (int k = 0; k < kMcOutputCount; ++k) {
     m.statistics[static_cast<std::size_t>(k)] =
         output_statistics(out_values[static_cast<std::size_t>(k)]);
   }
-  const auto add = [&](const char* name, long met) {
-    m.probabilities.push_back({name, met, wilson_interval(met, m.samples)});
+  const auto add = [&](const std::string& name, long n) {
+    m.probabilities.push_back({name, n, wilson_interval(n, m.samples)});
   };
-  add("apogee within the band", apogee_ok);
-  add("static margin within the band over the ascent", margin_ok);
-  // Only when a minimum rail-exit speed is configured (requirements.min_rail_exit_speed).
-  if (req.min_rail_exit_speed) add("rail-exit speed above the minimum", rail_ok);
+  // The rail-exit speed only when a minimum is configured (requirements.min_rail_exit_speed).
+  for (std::size_t i = 0; i < graded.size(); ++i) add(graded.name(i), met[i]);
   add("all requirements together", all_ok);
   // Flights to landing: P(landing within the radius of the site), a failed sample or one that
   // did not land counting as outside, as for the others.
