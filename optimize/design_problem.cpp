@@ -479,6 +479,9 @@ DesignProblem::Base DesignProblem::base(const std::vector<double>& z) const {
       break;
     case Objective::min_liftoff_mass:
     case Objective::robust:  // phase two of an infeasible robust problem: the lightest
+    // The max-probability objective's nominal problem (optimize/robust.hpp) never gets here:
+    // compute_optimize_study solves the nominal design with min-impulse.
+    case Objective::max_probability:
       b.objective = e.liftoff_mass / nominal_liftoff_mass_;
       break;
   }

@@ -74,6 +74,7 @@ void score(CatalogCandidate& c) {
       c.score = s.two.liftoff_mass;
       break;
     case Objective::robust:
+    case Objective::max_probability:  // refused by compute_catalog_study
       c.score = -smallest;
       break;
   }
@@ -171,6 +172,12 @@ CatalogStudy compute_catalog_study(const Config& design, int threads) {
   if (!design.motor_spec.catalog) {
     throw InputError(design.name + ": no motor.catalog section: nothing to choose from");
   }
+  if (design.optimization.objective == Objective::max_probability) {
+    throw InputError(design.name +
+                     ": optimization.objective max-probability is not available in the "
+                     "catalog search (it flies every catalog motor nominally); choose "
+                     "min-impulse, min-liftoff-mass or robust");
+  }
   const MotorCatalogConfig& k = *design.motor_spec.catalog;
   const auto t0 = std::chrono::steady_clock::now();
   CatalogStudy s;
@@ -240,7 +247,7 @@ std::string format_catalog_text(const CatalogStudy& s) {
       std::count_if(s.ranked.begin(), s.ranked.end(),
                     [](const CatalogCandidate& c) { return !c.unreachable.empty(); });
   static const char* objectives[] = {"lowest total impulse", "lowest lift-off mass",
-                                     "largest smallest margin"};
+                                     "largest smallest margin", "highest probability"};
   out << "motor selection: " << s.design_name << ", catalog " << s.folder << "\n  " << s.matching
       << " of " << s.catalog_size << " motors match (" << s.filter_text << "), " << s.ranked.size()
       << " fit the airframe, " << unreachable

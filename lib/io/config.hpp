@@ -366,7 +366,7 @@ struct SimulationConfig {
   bool operator==(const SimulationConfig&) const = default;
 };
 
-enum class Objective { min_impulse, min_liftoff_mass, robust };
+enum class Objective { min_impulse, min_liftoff_mass, robust, max_probability };
 enum class SolverKind { slsqp, cobyla, multistart, ipopt };
 
 /// Bounds of one design variable; frozen variables stay at the design's nominal value.
@@ -387,6 +387,8 @@ struct OptimizationConfig {
   /// [m/s] cross wind of the launch-wind check reported at the design (the framework's 5 m/s
   /// case); the requirement itself is requirements.min_launch_wind.
   double design_wind = 0.0;
+  /// Common Monte Carlo samples of the max-probability objective (optimize/robust.hpp).
+  int samples = 2000;
   bool operator==(const OptimizationConfig&) const = default;
 };
 

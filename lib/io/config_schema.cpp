@@ -61,6 +61,11 @@ const EnumWords<Objective> kObjectives{
     {Objective::min_impulse, {"min-impulse", "smallest total impulse"}},
     {Objective::min_liftoff_mass, {"min-liftoff-mass", "lightest rocket at lift-off"}},
     {Objective::robust, {"robust", "largest smallest normalised margin"}},
+    {Objective::max_probability,
+     {"max-probability",
+      "highest probability of meeting every requirement under the monte_carlo section's "
+      "uncertainty: 2DOF samples in the loop, searched with NLopt COBYLA or BOBYQA (solver "
+      "multistart: its first stage from 5 starts)"}},
 };
 const EnumWords<SolverKind> kSolvers{
     {SolverKind::slsqp, {"slsqp", "NLopt SLSQP"}},
@@ -892,6 +897,10 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o) {
                        "requirement is requirements.min_launch_wind)",
                        Quantity::speed, "m/s", closed(0.0, 50.0)},
                       o.design_wind, "wind.speed");
+  v.integer({"samples",
+             "common Monte Carlo samples (2DOF) per candidate design of the max-probability "
+             "objective"},
+            o.samples, 10, 1000000, 2000);
   if (v.reading()) {
     // Limits that moved to the requirements: named where they now live, never ignored.
     for (const auto& [key, quantity] : {std::pair{"min_rail_exit_speed", Quantity::speed},

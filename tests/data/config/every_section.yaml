@@ -90,6 +90,7 @@ optimization:
   empty_mass: {min: 20 kg, max: 28 kg, frozen: true}
   fin_size: {min: 0.1 m, max: 0.2 m}
   design_wind: 4 m/s
+  samples: 500
 simulation: {model: 6dof, integrator: dopri, step: 0.005 s, tolerance: 1e-9, max_time: 200 s, output_interval: 0.1 s, to_landing: true}
 monte_carlo:
   name: "every distribution"
