@@ -35,6 +35,7 @@ add_executable(caliber_tests
   test_report_html.cpp
   test_rocket_config.cpp
   test_requirements.cpp
+  test_robust_design.cpp
   test_schema.cpp
   test_turbulence.cpp
   test_units.cpp

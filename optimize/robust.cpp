@@ -1,0 +1,349 @@
+#include "optimize/robust.hpp"
+
+#include <nlopt.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <limits>
+#include <numeric>
+
+#include "lib/core/errors.hpp"
+
+namespace caliber {
+
+double smooth_indicator(double margin, double width) {
+  if (std::isnan(margin)) return 0.0;
+  return 1.0 / (1.0 + std::exp(-margin / width));
+}
+
+ProbabilityEstimate estimate_probability(const SampleMargins& margins, const MarginLayout& layout,
+                                         std::size_t samples, double width, int threads) {
+  const std::size_t nm = layout.owner.size(), nr = layout.requirements;
+  const long n = static_cast<long>(samples);
+  // Per sample: its surrogate and which requirements it meets (nr + 1 flags, the last "all"),
+  // summed afterwards in index order: the sum does not depend on how the loop was split.
+  std::vector<double> smooth(samples, 0.0);
+  std::vector<unsigned char> met(samples * (nr + 1), 0);
+  std::vector<unsigned char> failed(samples, 0);
+  std::exception_ptr error;
+  const int nthreads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel num_threads(nthreads)
+  {
+    std::vector<double> m(nm);
+#pragma omp for schedule(dynamic, 64)
+    for (long k = 0; k < n; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      bool ok = false;
+      try {
+        ok = margins(i, m.data());
+      } catch (...) {
+        // No exception may leave an OpenMP region: the first is carried out after the loop.
+#pragma omp critical(caliber_probability_error)
+        if (!error) error = std::current_exception();
+      }
+      if (!ok) {
+        failed[i] = 1;
+        continue;
+      }
+      double s = 1.0;
+      for (std::size_t j = 0; j < nm; ++j) s *= smooth_indicator(m[j], width);
+      smooth[i] = s;
+      bool all = true;
+      for (std::size_t r = 0; r < nr; ++r) {
+        bool ok_r = true;
+        for (std::size_t j = 0; j < nm; ++j) {
+          if (layout.owner[j] == r && !(m[j] >= 0.0)) ok_r = false;
+        }
+        met[i * (nr + 1) + r] = ok_r;
+        all = all && ok_r;
+      }
+      met[i * (nr + 1) + nr] = all;
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  ProbabilityEstimate e;
+  e.samples = n;
+  e.width = width;
+  e.met.assign(nr, 0);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < samples; ++i) {
+    sum += smooth[i];
+    for (std::size_t r = 0; r < nr; ++r) e.met[r] += met[i * (nr + 1) + r];
+    e.met_all += met[i * (nr + 1) + nr];
+    e.failed += failed[i];
+  }
+  e.smooth = n > 0 ? sum / static_cast<double>(n) : NAN;
+  return e;
+}
+
+namespace {
+
+struct SearchContext {
+  const SmoothProbability* p = nullptr;
+  const NominalConstraints* c = nullptr;
+  std::size_t n = 0;
+  double width = 0.0;
+  int evaluations = 0;
+  nlopt_opt opt = nullptr;
+  std::exception_ptr error;
+};
+
+double search_objective(unsigned n, const double* x, double*, void* data) {
+  auto* ctx = static_cast<SearchContext*>(data);
+  try {
+    ++ctx->evaluations;
+    return -(*ctx->p)(std::vector<double>(x, x + n), ctx->width);
+  } catch (...) {
+    if (!ctx->error) ctx->error = std::current_exception();
+    nlopt_force_stop(ctx->opt);
+    return 0.0;
+  }
+}
+
+void search_constraints(unsigned, double* result, unsigned n, const double* x, double*,
+                        void* data) {
+  auto* ctx = static_cast<SearchContext*>(data);
+  try {
+    (*ctx->c)(std::vector<double>(x, x + n), result);
+  } catch (...) {
+    if (!ctx->error) ctx->error = std::current_exception();
+    nlopt_force_stop(ctx->opt);
+  }
+}
+
+// One stage: the smoothed probability at one width, from `z`.
+nlopt_result run_stage(SearchContext& ctx, std::size_t constraints, std::vector<double>& z,
+                       double step, int max_evaluations, double ftol, double& value) {
+  const unsigned n = static_cast<unsigned>(z.size());
+  // Without constraints BOBYQA's quadratic models converge on a smooth objective where COBYLA's
+  // linear ones creep (Powell 2009; see optimize/solvers.cpp); BOBYQA needs two variables.
+  const nlopt_algorithm algorithm = constraints == 0 && n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA;
+  ctx.opt = nlopt_create(algorithm, n);
+  const std::vector<double> lo(n, 0.0), hi(n, 1.0), steps(n, step);
+  nlopt_set_lower_bounds(ctx.opt, lo.data());
+  nlopt_set_upper_bounds(ctx.opt, hi.data());
+  nlopt_set_min_objective(ctx.opt, search_objective, &ctx);
+  const std::vector<double> tol(constraints, 1e-8);
+  if (constraints > 0) {
+    nlopt_add_inequality_mconstraint(ctx.opt, static_cast<unsigned>(constraints),
+                                     search_constraints, &ctx, tol.data());
+  }
+  nlopt_set_initial_step(ctx.opt, steps.data());
+  // 1e-4 of each variable's range (0.5 N s of a 5000 N s range) and a tenth of one sample's
+  // weight in the probability: below what N samples resolve (their sampling error moves the
+  // optimum by more), so a stage stops where more evaluations would only chase noise.
+  nlopt_set_xtol_abs1(ctx.opt, 1e-4);
+  nlopt_set_ftol_abs(ctx.opt, ftol);
+  nlopt_set_maxeval(ctx.opt, max_evaluations);
+  double f = 0.0;
+  const nlopt_result r = nlopt_optimize(ctx.opt, z.data(), &f);
+  nlopt_destroy(ctx.opt);
+  ctx.opt = nullptr;
+  if (ctx.error) std::rethrow_exception(ctx.error);
+  value = -f;
+  return r;
+}
+
+// Point i (1-based) of the Halton sequence in the first n prime bases (Halton, Numer. Math. 2,
+// 1960): starts spread over the box, the same on every run.
+std::vector<double> halton(int i, std::size_t n) {
+  static const int primes[] = {2, 3, 5, 7, 11, 13};
+  std::vector<double> z(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int b = primes[k % 6];
+    double f = 1.0, r = 0.0;
+    for (int j = i; j > 0; j /= b) {
+      f /= b;
+      r += f * (j % b);
+    }
+    z[k] = r;
+  }
+  return z;
+}
+
+std::string status_text(nlopt_result r) {
+  switch (r) {
+    case NLOPT_SUCCESS:
+    case NLOPT_XTOL_REACHED:
+    case NLOPT_FTOL_REACHED:
+      return "converged";
+    case NLOPT_MAXEVAL_REACHED:
+      return "evaluation limit of the stage reached";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "roundoff limited";
+    default:
+      return "NLopt status " + std::to_string(static_cast<int>(r));
+  }
+}
+
+}  // namespace
+
+ProbabilitySearchResult maximize_probability(const SmoothProbability& p, std::size_t constraints,
+                                             const NominalConstraints& c,
+                                             const std::vector<double>& start,
+                                             const ProbabilitySearchOptions& options) {
+  ProbabilitySearchResult out;
+  out.z = start;
+  SearchContext ctx;
+  ctx.p = &p;
+  ctx.c = &c;
+  const std::size_t n = start.size();
+  out.solver =
+      std::string(constraints == 0 && n >= 2 ? "NLopt BOBYQA" : "NLopt COBYLA") + ", " +
+      std::to_string(options.widths.size()) + " surrogate widths" +
+      (options.multistart > 0 ? ", first from " + std::to_string(options.multistart + 1) + " starts"
+                              : "");
+  if (n == 0) {
+    out.status = "no free variable";
+    out.smooth = options.widths.empty() ? NAN : p(out.z, options.widths.back());
+    return out;
+  }
+  double step = 0.1;
+  for (std::size_t stage = 0; stage < options.widths.size(); ++stage) {
+    ctx.width = options.widths[stage];
+    std::vector<double> best = out.z;
+    double best_value = -1.0;
+    nlopt_result r =
+        run_stage(ctx, constraints, best, step, options.max_evaluations, options.ftol, best_value);
+    if (stage == 0) {
+      for (int s = 1; s <= options.multistart; ++s) {
+        std::vector<double> z = halton(s, n);
+        double v = -1.0;
+        const nlopt_result rs =
+            run_stage(ctx, constraints, z, step, options.max_evaluations, options.ftol, v);
+        // A start that ends violating the nominal constraints does not compete.
+        std::vector<double> g(constraints);
+        if (constraints > 0) c(z, g.data());
+        const bool feasible = std::all_of(g.begin(), g.end(), [](double x) { return x <= 1e-6; });
+        if (feasible && v > best_value) {
+          best = z;
+          best_value = v;
+          r = rs;
+        }
+      }
+    }
+    out.z = best;
+    out.smooth = best_value;
+    out.status = status_text(r);
+    step = std::max(0.5 * step, 0.01);
+  }
+  out.evaluations = ctx.evaluations;
+  return out;
+}
+
+namespace {
+
+using Kind = Requirement::Kind;
+
+// Requirements the Monte Carlo samples grade (McRequirements): the others stay nominal.
+bool graded_by_samples(const Requirement& q) {
+  return q.kind == Kind::apogee || q.kind == Kind::margin_min || q.kind == Kind::margin_max ||
+         q.kind == Kind::min_rail_exit_speed;
+}
+
+MonteCarloConfig in_loop_study(const Config& c) {
+  const std::string need =
+      "optimization.objective max-probability needs a monte_carlo section with parameters "
+      "(the uncertainty model whose probability it maximises)";
+  if (!c.monte_carlo) throw InputError(c.source + ": " + need + "; the design has none");
+  if (c.monte_carlo->parameters.empty() && !c.monte_carlo->aero_error) {
+    throw InputError(c.source + ": " + need + "; its monte_carlo section varies nothing");
+  }
+  if (!c.monte_carlo->nominal.empty()) {
+    throw InputError(c.source +
+                     ": optimization.objective max-probability: the monte_carlo section's "
+                     "nominal changes (monte_carlo.nominal) would make the samples fly "
+                     "another design than the one optimized; remove them");
+  }
+  MonteCarloConfig s = *c.monte_carlo;
+  s.model = FlightModel::point_mass_2dof;
+  s.samples = c.optimization.samples;
+  return s;
+}
+
+}  // namespace
+
+ProbabilityProblem::ProbabilityProblem(const Config& config)
+    : problem_(config), graded_(config.requirements), study_(in_loop_study(config)) {
+  layout_.requirements = graded_.size();
+  for (std::size_t k = 0; k < graded_.margin_count(); ++k)
+    layout_.owner.push_back(graded_.owner(k));
+  const std::vector<Requirement>& q = problem_.requirements();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!graded_by_samples(q[i])) nominal_rows_.push_back(i);
+  }
+  // The sampled paths are checked once, on the nominal design (an error names the path).
+  MonteCarloRunner check(config, study_);
+}
+
+Config ProbabilityProblem::sample_design(const DesignPoint& p) const {
+  Config c = problem_.design_config(p);
+  try {
+    const double slack = problem_.evaluate(p).structure_slack;
+    // 1e-6 of the empty mass (9 mg of 9 kg: nothing a scale would see): the solvers hold the
+    // structure_mass row to 1e-8 of its scale (the parts' mass), a rounding of the parts' sum
+    // is 1e-16 of it; a design clearly below stays below (and cannot be flown).
+    if (slack < 0.0 && slack > -1e-6 * std::max(1.0, c.rocket.mass.empty)) {
+      c.rocket.mass.empty -= slack;
+    }
+  } catch (const SimulationError&) {
+    // Not flyable: the samples will say so.
+  }
+  return c;
+}
+
+ProbabilityEstimate ProbabilityProblem::estimate(const DesignPoint& p, double width,
+                                                 int threads) const {
+  const std::size_t n = static_cast<std::size_t>(study_.samples);
+  std::vector<McSample> flown;
+  try {
+    const MonteCarloRunner runner(sample_design(p), study_);
+    std::vector<std::size_t> indices(n);
+    std::iota(indices.begin(), indices.end(), std::size_t{0});
+    flown = runner.run(indices, threads, {});
+  } catch (const SimulationError&) {
+    // A design that cannot be built or flown (fins past the body's end, no positive mass):
+    // every sample fails, and the estimate counts nothing.
+  } catch (const InputError&) {
+  }
+  const SampleMargins margins = [&](std::size_t i, double* m) {
+    if (flown.empty() || !flown[i].ok) return false;
+    graded_.margins(flown[i].outputs, m);
+    return true;
+  };
+  return estimate_probability(margins, layout_, n, width, threads);
+}
+
+void ProbabilityProblem::constraints(const DesignPoint& p, double* c) const {
+  try {
+    const std::vector<double> rows = problem_.rows(problem_.evaluate(p));
+    for (std::size_t j = 0; j < nominal_rows_.size(); ++j) c[j] = rows[nominal_rows_[j]];
+  } catch (const SimulationError&) {
+    for (std::size_t j = 0; j < nominal_rows_.size(); ++j) c[j] = 1.0;
+  }
+}
+
+RobustSolution solve_max_probability(const ProbabilityProblem& problem, const DesignPoint& start,
+                                     SolverKind solver, int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DesignProblem& d = problem.design();
+  ProbabilitySearchOptions options;
+  if (solver == SolverKind::multistart) options.multistart = 4;
+  options.ftol = 0.1 / problem.study().samples;
+  const SmoothProbability p = [&](const std::vector<double>& z, double width) {
+    return problem.estimate(d.point(z), width, threads).smooth;
+  };
+  const NominalConstraints c = [&](const std::vector<double>& z, double* g) {
+    problem.constraints(d.point(z), g);
+  };
+  RobustSolution out;
+  out.search = maximize_probability(p, problem.nominal_rows().size(), c, d.scaled(start), options);
+  out.point = d.point(out.search.z);
+  out.estimate = problem.estimate(out.point, options.widths.back(), threads);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace caliber
