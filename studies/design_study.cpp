@@ -1,12 +1,15 @@
 #include "studies/design_study.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/csv.hpp"
 #include "studies/catalog_study.hpp"
+#include "studies/json_output.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
 
@@ -151,7 +154,167 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
          "\n";
 }
 
-OptimizeStudy compute_optimize_study(const Config& c, bool verify) {
+namespace {
+
+// A design's fresh Monte Carlo: `caliber mc`'s summary of the study's samples.
+McSummary fresh_monte_carlo(const Config& design, const MonteCarloConfig& study, int threads) {
+  const MonteCarloRunner runner(design, study);
+  std::vector<std::size_t> idx(static_cast<std::size_t>(study.samples));
+  std::iota(idx.begin(), idx.end(), std::size_t{0});
+  return summarise_monte_carlo(design, study, runner.input_names(), runner.run(idx, threads, {}));
+}
+
+RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
+                             const MonteCarloConfig& fresh, double width, int threads) {
+  RobustDesignSide side;
+  side.point = x;
+  side.in_loop = p.estimate(x, width, threads);
+  side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads);
+  const Probability& f = side.fresh.probabilities.back().probability;  // all together
+  const double loop = side.in_loop.all().estimate;
+  side.disagrees = loop < f.low || loop > f.high;
+  return side;
+}
+
+std::string percent(const Probability& p) {
+  return format_fixed("%5.1f", 100 * p.estimate) + " % [" + format_fixed("%.1f", 100 * p.low) +
+         ", " + format_fixed("%.1f", 100 * p.high) + "]";
+}
+
+}  // namespace
+
+RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& nominal,
+                                           int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ProbabilityProblem p(c);
+  RobustComparison r;
+  r.loop_study = p.study();
+  r.fresh_study = *c.monte_carlo;
+  r.fresh_study.model = FlightModel::rigid_body_6dof;
+  r.fresh_study.seed = c.monte_carlo->seed + 1;
+  for (std::size_t i = 0; i < p.graded().size(); ++i)
+    r.requirement_names.push_back(p.graded().name(i));
+  r.free_names = p.design().free_names();
+  r.solution = solve_max_probability(p, nominal, c.optimization.solver, threads);
+  const double width = r.solution.estimate.width;
+  r.nominal = robust_side(p, nominal, r.fresh_study, width, threads);
+  r.robust = robust_side(p, r.solution.point, r.fresh_study, width, threads);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::string format_robust_text(const RobustComparison& r) {
+  std::ostringstream out;
+  const RobustSolution& s = r.solution;
+  out << "\nrobust design (objective max-probability): P(every requirement) under the "
+         "monte_carlo section\n  search: "
+      << s.search.solver << " (" << s.search.status << "); " << s.search.evaluations
+      << " candidates x " << r.loop_study.samples << " common 2DOF samples (seed "
+      << r.loop_study.seed << "), " << f("%.1f", s.seconds) << " s\n"
+      << "  the nominal requirements the samples do not grade (max Mach, launch wind, ...) hold "
+         "at the robust design as constraints\n"
+      << "                                          nominal optimum        robust design\n"
+      << "  total impulse [N s]                     " << f("%-23.1f", r.nominal.point.impulse)
+      << f("%.1f", r.robust.point.impulse) << "\n"
+      << "  empty mass [kg]                         " << f("%-23.3f", r.nominal.point.empty_mass)
+      << f("%.3f", r.robust.point.empty_mass) << "\n"
+      << "  fin size D [m]                          " << f("%-23.4f", r.nominal.point.fin_size)
+      << f("%.4f", r.robust.point.fin_size) << "\n";
+  const auto block = [&](const std::string& title, auto&& of) {
+    out << "  " << title << "\n";
+    for (std::size_t i = 0; i <= r.requirement_names.size(); ++i) {
+      const std::string name =
+          i < r.requirement_names.size() ? r.requirement_names[i] : "all requirements together";
+      out << "    " << pad(name, 50) << pad(of(r.nominal, i), 24) << of(r.robust, i) << "\n";
+    }
+  };
+  block("in the loop (2DOF, " + std::to_string(r.loop_study.samples) + " common samples, seed " +
+            std::to_string(r.loop_study.seed) + "; 95 % Wilson intervals):",
+        [&](const RobustDesignSide& d, std::size_t i) {
+          return percent(i < r.requirement_names.size() ? d.in_loop.of(i) : d.in_loop.all());
+        });
+  block("fresh Monte Carlo (6DOF, " + std::to_string(r.fresh_study.samples) + " samples, seed " +
+            std::to_string(r.fresh_study.seed) + "):",
+        [&](const RobustDesignSide& d, std::size_t i) {
+          return percent(d.fresh.probabilities[i].probability);
+        });
+  for (const auto* d : {&r.nominal, &r.robust}) {
+    const Probability& fresh = d->fresh.probabilities.back().probability;
+    const std::string which = d == &r.nominal ? "nominal optimum" : "robust design";
+    if (d->disagrees) {
+      out << "  FIDELITY: the " << which << "'s 2DOF in-loop P(all) "
+          << f("%.1f", 100 * d->in_loop.all().estimate)
+          << " % lies outside the fresh 6DOF interval [" << f("%.1f", 100 * fresh.low) << ", "
+          << f("%.1f", 100 * fresh.high)
+          << "] %: the 2DOF misses what the 6DOF flies (weathercocking, angle of attack); "
+             "trust the 6DOF numbers\n";
+    } else {
+      out << "  fidelity: the " << which
+          << "'s 2DOF in-loop P(all) lies within the fresh 6DOF "
+             "interval\n";
+    }
+    if (d->fresh.failed > 0) {
+      out << "  (" << d->fresh.failed << " of the " << which
+          << "'s fresh samples failed and count as not met:";
+      for (const auto& [kind, count] : d->fresh.failures) out << " " << count << " " << kind << ";";
+      out << ")\n";
+    }
+  }
+  out << "  design.yaml is the robust design; nominal_design.yaml the nominal optimum\n";
+  return out.str();
+}
+
+std::string robust_json(const RobustComparison& r) {
+  const auto interval = [](const Probability& p) {
+    return JsonObject{{"estimate", json_number(p.estimate)},
+                      {"low", json_number(p.low)},
+                      {"high", json_number(p.high)}};
+  };
+  const auto side = [&](const RobustDesignSide& d) {
+    JsonObject loop = JsonObject::object(), fresh = JsonObject::object();
+    for (std::size_t i = 0; i < r.requirement_names.size(); ++i) {
+      loop[r.requirement_names[i]] = interval(d.in_loop.of(i));
+    }
+    loop["all requirements together"] = interval(d.in_loop.all());
+    for (const RequirementProbability& p : d.fresh.probabilities) {
+      fresh[p.name] = interval(p.probability);
+    }
+    return JsonObject{{"total_impulse_Ns", json_number(d.point.impulse)},
+                      {"empty_mass_kg", json_number(d.point.empty_mass)},
+                      {"fin_size_m", json_number(d.point.fin_size)},
+                      {"in_loop", std::move(loop)},
+                      {"fresh", std::move(fresh)},
+                      {"fresh_failed", d.fresh.failed},
+                      {"in_loop_outside_fresh_interval", d.disagrees}};
+  };
+  JsonObject j{
+      {"objective", "max-probability"},
+      {"in_loop",
+       {{"model", "2dof"}, {"samples", r.loop_study.samples}, {"seed", r.loop_study.seed}}},
+      {"fresh",
+       {{"model", "6dof"}, {"samples", r.fresh_study.samples}, {"seed", r.fresh_study.seed}}},
+      {"solver", r.solution.search.solver},
+      {"status", r.solution.search.status},
+      {"candidates", r.solution.search.evaluations},
+      {"seconds", json_number(r.seconds)},
+      {"nominal", side(r.nominal)},
+      {"robust", side(r.robust)}};
+  return json_text(j);
+}
+
+OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) {
+  if (c.optimization.objective == Objective::max_probability) {
+    // The uncertainty model is checked before any flight (a clear error without one).
+    { const ProbabilityProblem check(c); }
+    Config nominal = c;
+    nominal.optimization.objective = Objective::min_impulse;
+    OptimizeStudy s = compute_optimize_study(nominal, verify, threads);
+    s.robust = compute_robust_comparison(c, s.solution.result.point, threads);
+    s.nominal_design = s.design;
+    s.design = ProbabilityProblem(c).sample_design(s.robust->robust.point);
+    s.design.requirements = c.requirements;
+    return s;
+  }
   const OptimizationConfig& o = c.optimization;
   OptimizeStudy s;
   s.design_name = c.name;
@@ -196,7 +359,8 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
   const DesignEvaluation& e = s.evaluation;
   const FinConfig& fins = s.design.rocket.fins;
   static const char* objectives[] = {"minimum total impulse", "minimum lift-off mass",
-                                     "robust centre"};
+                                     "robust centre",
+                                     "highest probability of meeting every requirement"};
   std::ostringstream out;
   out << "caliber optimize: " << s.design_name << ", objective "
       << objectives[static_cast<int>(o.objective)] << ", " << sol.solver
@@ -311,15 +475,21 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
         << " solver evaluations, " << f("%.1f", s.solution.seconds * 1e3) << " ms"
         << (!s.verification.steps.empty() ? " (last verification pass)" : "") << "\n";
   }
+  if (s.robust) out << format_robust_text(*s.robust);
   return out.str();
 }
 
 OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
-                                   const std::filesystem::path& dir) {
+                                   const std::filesystem::path& dir, int threads) {
   make_output_dir(dir);
   OptimizeOutcome outcome;
-  outcome.study = compute_optimize_study(c, verify);
+  outcome.study = compute_optimize_study(c, verify, threads);
   write_text_file(dir / "design.yaml", resolved_config_yaml(outcome.study.design));
+  if (outcome.study.robust) {
+    write_text_file(dir / "nominal_design.yaml",
+                    resolved_config_yaml(outcome.study.nominal_design));
+    write_text_file(dir / "robust.json", robust_json(*outcome.study.robust));
+  }
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
   outcome.feasible = outcome.study.feasible;
   // A motor to be designed: what a team could buy instead.
@@ -329,7 +499,8 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
                                         "\n"
                                   : "";
   outcome.text = format_optimize_text(outcome.study, stats) + closest + "wrote " +
-                 (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)\n";
+                 (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)" +
+                 (outcome.study.robust ? ", nominal_design.yaml and robust.json" : "") + "\n";
   return outcome;
 }
 

@@ -10,8 +10,10 @@
 #include "optimize/derive.hpp"
 #include "optimize/design_problem.hpp"
 #include "optimize/diagnosis.hpp"
+#include "optimize/robust.hpp"
 #include "optimize/solvers.hpp"
 #include "optimize/verdict.hpp"
+#include "studies/mc_study.hpp"
 
 namespace caliber {
 
@@ -55,6 +57,38 @@ std::string derive_gnuplot_script(const DeriveStudy& study);
 std::string run_derive_study(const Config& config, int impulse_points, int mass_points,
                              const std::filesystem::path& dir);
 
+/// One design of the max-probability comparison: its variables and its probabilities in the loop
+/// (the common 2DOF samples) and in the fresh Monte Carlo (another seed, the 6DOF).
+struct RobustDesignSide {
+  DesignPoint point;
+  ProbabilityEstimate in_loop;
+  McSummary fresh;
+  /// The in-loop P(all) lies outside the fresh run's Wilson interval.
+  bool disagrees = false;
+};
+
+/// The max-probability objective (issue 15): the nominal optimum (min-impulse, every
+/// requirement met at the nominal point) and the robust design side by side.
+struct RobustComparison {
+  RobustDesignSide nominal, robust;
+  RobustSolution solution;
+  MonteCarloConfig loop_study;   ///< the in-loop study (2DOF, optimization.samples)
+  MonteCarloConfig fresh_study;  ///< the re-check (6DOF, monte_carlo.samples, seed + 1)
+  std::vector<std::string> requirement_names;  ///< McRequirements order
+  std::vector<std::string> free_names;
+  double seconds = 0.0;  ///< [s] the search and both re-checks
+};
+
+/// The comparison of the max-probability objective from the nominal optimum `nominal`: the
+/// search, then both designs re-checked by a fresh 6DOF Monte Carlo of the monte_carlo section
+/// with seed + 1 and its sample count.
+RobustComparison compute_robust_comparison(const Config& config, const DesignPoint& nominal,
+                                           int threads);
+/// The side-by-side table and the fidelity note.
+std::string format_robust_text(const RobustComparison& comparison);
+/// robust.json: both designs' variables and probabilities with their Wilson intervals.
+std::string robust_json(const RobustComparison& comparison);
+
 /// An optimized design and what it does.
 struct OptimizeStudy {
   std::string design_name;
@@ -73,11 +107,17 @@ struct OptimizeStudy {
   bool verify = false;
   Verification verification;       ///< the 6DOF loop's passes and its last design's check
   std::optional<Verdict> verdict;  ///< with verification: 2DOF and 6DOF (no Monte Carlo)
+  /// objective max-probability: the fields above describe the nominal optimum (solved with
+  /// min-impulse) except `design`, the robust design; this compares the two.
+  std::optional<RobustComparison> robust;
+  Config nominal_design;  ///< with max-probability: the nominal optimum's configuration
 };
 
 /// Optimizes the design (the least-violation design when nothing is feasible); with `verify`,
 /// runs the 6DOF verification loop and gives the verdict of the 2DOF and 6DOF checks.
-OptimizeStudy compute_optimize_study(const Config& config, bool verify);
+/// With optimization.objective max-probability, the nominal optimum is solved with min-impulse
+/// and the robust design searched from it (compute_robust_comparison) on `threads` threads.
+OptimizeStudy compute_optimize_study(const Config& config, bool verify, int threads = 0);
 /// The printed report (design, flight, margin budget, requirements, diagnosis, verification).
 std::string format_optimize_text(const OptimizeStudy& study, bool stats);
 
@@ -90,7 +130,9 @@ struct OptimizeOutcome {
 };
 
 /// Optimizes the design, reports it and writes design.yaml and the resolved configuration.
+/// With max-probability, design.yaml is the robust design; nominal_design.yaml and robust.json
+/// are written beside it.
 OptimizeOutcome run_optimize_study(const Config& config, bool verify, bool stats,
-                                   const std::filesystem::path& dir);
+                                   const std::filesystem::path& dir, int threads = 0);
 
 }  // namespace caliber
