@@ -548,6 +548,16 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const OptimizeStudy& opt = optimized.study;
   job.optimize_text = optimized.text;
   job.evaluation = optimized.study.evaluation;
+  // objective max-probability: the job goes on with the robust design (design.yaml), so its
+  // evaluation and the verdict's 2DOF and 6DOF checks are of that design, not of the nominal
+  // optimum the search started from.
+  std::optional<DesignEvaluation> robust_two;
+  std::optional<SixDofCheck> robust_six;
+  if (opt.robust) {
+    robust_two = DesignProblem(c).evaluate(opt.robust->robust.point);
+    job.evaluation = *robust_two;
+    robust_six = check_with_6dof(opt.design);
+  }
   job.free_names = optimized.study.free_names;
   job.at_bounds = optimized.study.at_bounds;
   job.design = load_config_file((dir / "optimize" / "design.yaml").string());
@@ -587,7 +597,8 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
       outcome.high = p.probability.high;
     }
   }
-  job.verdict = make_verdict(DesignProblem(c), opt.two, opt.verification.six, outcome);
+  job.verdict = robust_two ? make_verdict(DesignProblem(c), *robust_two, robust_six, outcome)
+                           : make_verdict(DesignProblem(c), opt.two, opt.verification.six, outcome);
   write_design_report(job, dir);
   DesignJobResult result;
   result.meets_requirements = job.verdict.meets_every_requirement;

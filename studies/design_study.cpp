@@ -1,5 +1,6 @@
 #include "studies/design_study.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -256,7 +257,16 @@ std::string format_robust_text(const RobustComparison& r) {
     if (d->fresh.failed > 0) {
       out << "  (" << d->fresh.failed << " of the " << which
           << "'s fresh samples failed and count as not met:";
-      for (const auto& [kind, count] : d->fresh.failures) out << " " << count << " " << kind << ";";
+      // The three most frequent kinds (a mass-model failure names its own masses: each is a
+      // kind of its own).
+      std::vector<std::pair<int, std::string>> kinds;
+      for (const auto& [kind, count] : d->fresh.failures) kinds.emplace_back(count, kind);
+      std::stable_sort(kinds.begin(), kinds.end(),
+                       [](const auto& a, const auto& b) { return a.first > b.first; });
+      for (std::size_t k = 0; k < kinds.size() && k < 3; ++k) {
+        out << " " << kinds[k].first << " x " << kinds[k].second << ";";
+      }
+      if (kinds.size() > 3) out << " and " << kinds.size() - 3 << " other kinds";
       out << ")\n";
     }
   }
