@@ -5,6 +5,7 @@
 // against its nominal optimum in a fresh Monte Carlo with another seed.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "optimize/robust.hpp"
 #include "optimize/solvers.hpp"
 #include "studies/design_report.hpp"
+#include "studies/design_study.hpp"
 #include "studies/mc_study.hpp"
 
 using namespace caliber;
@@ -225,4 +227,33 @@ TEST_CASE("robust: the second rocket's robust design beats its nominal optimum",
   const Probability loop = r.estimate.all();
   CHECK(loop.low <= pr.high);
   CHECK(loop.high >= pr.low);
+}
+
+TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
+  // The CLI's path (compute_robust_comparison): both designs re-checked by a fresh 6DOF Monte
+  // Carlo with seed + 1; the table and robust.json carry the same numbers.
+  Config c = second_with_study(100);
+  c.monte_carlo->samples = 60;
+  Config nominal_config = c;
+  nominal_config.optimization.objective = Objective::min_impulse;
+  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
+  const RobustComparison r = compute_robust_comparison(c, nominal.result.point, 2);
+  CHECK(r.fresh_study.model == FlightModel::rigid_body_6dof);
+  CHECK(r.fresh_study.seed == c.monte_carlo->seed + 1);
+  CHECK(r.loop_study.model == FlightModel::point_mass_2dof);
+  CHECK(r.nominal.fresh.samples == 60);
+  CHECK(r.robust.in_loop.samples == 100);
+  // The in-loop estimate at the robust design is the solution's own.
+  CHECK(r.robust.in_loop.met_all == r.solution.estimate.met_all);
+  const std::string text = format_robust_text(r);
+  CHECK_THAT(text, Contains("nominal optimum") && Contains("robust design") &&
+                       Contains("fresh Monte Carlo (6DOF, 60 samples, seed 5)") &&
+                       Contains("in the loop (2DOF, 100 common samples, seed 4"));
+  const nlohmann::json j = nlohmann::json::parse(robust_json(r));
+  CHECK(j["fresh"]["seed"] == 5);
+  CHECK(j["robust"]["total_impulse_Ns"].get<double>() == r.robust.point.impulse);
+  CHECK(j["robust"]["in_loop"]["all requirements together"]["estimate"].get<double>() ==
+        r.robust.in_loop.all().estimate);
+  CHECK(j["nominal"]["fresh"]["all requirements together"]["estimate"].get<double>() ==
+        r.nominal.fresh.probabilities.back().probability.estimate);
 }
