@@ -165,13 +165,21 @@ McSummary fresh_monte_carlo(const Config& design, const MonteCarloConfig& study,
   return summarise_monte_carlo(design, study, runner.input_names(), runner.run(idx, threads, {}));
 }
 
+// P(all requirements together) of a summary (a landing row may follow it).
+const Probability& all_together(const McSummary& m) {
+  for (const RequirementProbability& p : m.probabilities) {
+    if (p.name == "all requirements together") return p.probability;
+  }
+  throw SimulationError("the Monte Carlo summary has no probability of every requirement", 0.0);
+}
+
 RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
                              const MonteCarloConfig& fresh, double width, int threads) {
   RobustDesignSide side;
   side.point = x;
   side.in_loop = p.estimate(x, width, threads);
   side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads);
-  const Probability& f = side.fresh.probabilities.back().probability;  // all together
+  const Probability& f = all_together(side.fresh);
   const double loop = side.in_loop.all().estimate;
   side.disagrees = loop < f.low || loop > f.high;
   return side;
@@ -240,7 +248,7 @@ std::string format_robust_text(const RobustComparison& r) {
           return percent(d.fresh.probabilities[i].probability);
         });
   for (const auto* d : {&r.nominal, &r.robust}) {
-    const Probability& fresh = d->fresh.probabilities.back().probability;
+    const Probability& fresh = all_together(d->fresh);
     const std::string which = d == &r.nominal ? "nominal optimum" : "robust design";
     if (d->disagrees) {
       out << "  FIDELITY: the " << which << "'s 2DOF in-loop P(all) "

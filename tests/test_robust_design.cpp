@@ -96,7 +96,8 @@ Probability fresh_probability(const Config& design, MonteCarloConfig study, std:
   std::iota(idx.begin(), idx.end(), std::size_t{0});
   const McSummary m =
       summarise_monte_carlo(design, study, runner.input_names(), runner.run(idx, 2, {}));
-  return m.probabilities.back().probability;  // "all requirements together"
+  // "all requirements together" follows the requirements (McRequirements order).
+  return m.probabilities[McRequirements(design.requirements).size()].probability;
 }
 
 }  // namespace
@@ -181,9 +182,9 @@ TEST_CASE("robust: the in-loop count is caliber mc's grading of the same samples
   std::iota(idx.begin(), idx.end(), std::size_t{0});
   const McSummary m =
       summarise_monte_carlo(d, p.study(), runner.input_names(), runner.run(idx, 2, {}));
-  REQUIRE(m.probabilities.size() == p.graded().size() + 1);
+  REQUIRE(m.probabilities.size() >= p.graded().size() + 1);
   for (std::size_t i = 0; i < p.graded().size(); ++i) CHECK(m.probabilities[i].met == e.met[i]);
-  CHECK(m.probabilities.back().met == e.met_all);
+  CHECK(m.probabilities[p.graded().size()].met == e.met_all);
 }
 
 TEST_CASE("robust: max-probability needs an uncertainty model", "[robust]") {
@@ -255,5 +256,5 @@ TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
   CHECK(j["robust"]["in_loop"]["all requirements together"]["estimate"].get<double>() ==
         r.robust.in_loop.all().estimate);
   CHECK(j["nominal"]["fresh"]["all requirements together"]["estimate"].get<double>() ==
-        r.nominal.fresh.probabilities.back().probability.estimate);
+        r.nominal.fresh.probabilities[r.requirement_names.size()].probability.estimate);
 }
