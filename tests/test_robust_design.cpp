@@ -146,6 +146,23 @@ TEST_CASE("robust: the solver finds the closed-form optimum of a band", "[robust
   }
 }
 
+TEST_CASE("robust: the multistart reaches the optimum from a start on the bound", "[robust]") {
+  // The lognormal toy above (x* = sqrt(lo hi)) from z = 0 (x = 2500 m, P = 0.5 there): the
+  // first stage also starts from 4 Halton points, the best goes on. (Observed: the sample
+  // optimum of the 200000 draws is 1 m below x*, the solver ends 0.4 m from it.)
+  const Toy t = make_toy(2500, 3500, true, 0.1, 200000);
+  ProbabilitySearchOptions o;
+  o.max_evaluations = 200;
+  o.multistart = 4;
+  const SmoothProbability p = [&](const std::vector<double>& z, double width) {
+    return estimate_probability(t.margins(Toy::x_of(z[0])), kBand, t.z.size(), width, 2).smooth;
+  };
+  const ProbabilitySearchResult r = maximize_probability(p, 0, {}, {0.0}, o);
+  const double best = std::sqrt(2500.0 * 3500.0);
+  CHECK(std::abs(Toy::x_of(r.z[0]) - best) / best < 1e-3);
+  CHECK_THAT(r.solver, Contains("first from 5 starts"));
+}
+
 TEST_CASE("robust: estimates are bit-identical for 1 and 2 threads", "[robust]") {
   const Toy t = make_toy(2500, 3500, true, 0.1, 50001);
   const ProbabilityEstimate a = estimate_probability(t.margins(2950), kBand, t.z.size(), 0.05, 1);
