@@ -384,6 +384,11 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << objectives[static_cast<int>(o.objective)] << ", " << sol.solver
       << "\n  solver status: " << sol.status << "; " << s.solution.evaluations << " 2DOF flights, "
       << f("%.3f", s.solution.seconds) << " s\n";
+  if (s.robust) {
+    out << "  objective max-probability: this is the nominal optimum (min-impulse) the search "
+           "starts from; the robust design, written to design.yaml, is compared with it at the "
+           "end\n";
+  }
   out << "  free variables:";
   for (const auto& n : s.free_names) out << " " << n;
   const MotorConfig& motor = s.design.motor_spec;
