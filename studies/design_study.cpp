@@ -328,8 +328,12 @@ OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) 
     nominal.optimization.objective = Objective::min_impulse;
     OptimizeStudy s = compute_optimize_study(nominal, verify, threads);
     s.robust = compute_robust_comparison(c, s.solution.result.point, threads);
-    s.nominal_design = s.design;
-    s.design = ProbabilityProblem(c).sample_design(s.robust->robust.point);
+    // Both as their samples flew them (a ballast a rounding below zero at zero), so that the
+    // files read back.
+    const ProbabilityProblem p(c);
+    s.nominal_design = p.sample_design(s.solution.result.point);
+    s.nominal_design.requirements = c.requirements;
+    s.design = p.sample_design(s.robust->robust.point);
     s.design.requirements = c.requirements;
     return s;
   }
