@@ -403,6 +403,22 @@ Config DesignProblem::design_config(const DesignPoint& p) const {
     f.sweep_length *= s;
   }
   if (f.flush_aft) f.position = c.rocket.length - c.rocket.boattail_length - f.root_chord;
+  // An optimum on the structure_mass row (no ballast left) lands a rounding below it: the
+  // solvers hold the row to 1e-8 of its scale, a sum of the parts rounds at 1e-16 of it. Such
+  // a design is the parts' mass exactly (a design file written from it reads back, the mass
+  // model takes it); 1e-6 of the empty mass (9 mg of 9 kg) is far below anything a scale
+  // would see, and a design clearly below stays below.
+  try {
+    StructureSlack slack = structure_slack(c.mass_parameters());
+    if (slack.slack < 0.0 && slack.slack > -1e-6 * std::max(1.0, c.rocket.mass.empty)) {
+      c.rocket.mass.empty -= slack.slack;
+      // target - (target - parts) may round a unit below the parts: step up until it is not.
+      for (int k = 0; k < 4 && (slack = structure_slack(c.mass_parameters())).slack < 0.0; ++k)
+        c.rocket.mass.empty = std::nextafter(c.rocket.mass.empty, INFINITY);
+    }
+  } catch (const InputError&) {
+    // The mass model cannot be built from this point: evaluate() says why.
+  }
   return c;
 }
 
@@ -479,6 +495,9 @@ DesignProblem::Base DesignProblem::base(const std::vector<double>& z) const {
       break;
     case Objective::min_liftoff_mass:
     case Objective::robust:  // phase two of an infeasible robust problem: the lightest
+    // The max-probability objective's nominal problem (optimize/robust.hpp) never gets here:
+    // compute_optimize_study solves the nominal design with min-impulse.
+    case Objective::max_probability:
       b.objective = e.liftoff_mass / nominal_liftoff_mass_;
       break;
   }

@@ -450,7 +450,10 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   // by narrowing (sim/statistics.hpp), so that the numbers do not depend on the order, and
   // memory does not grow with the sample count. The first pass counts, sums and keeps the
   // first samples for the rank regression and the landing map.
-  long ok = 0, apogee_ok = 0, margin_ok = 0, rail_ok = 0, all_ok = 0, landed = 0, within = 0;
+  const McRequirements graded(req);
+  std::vector<double> margins(graded.margin_count());
+  std::vector<long> met(graded.size(), 0);
+  long ok = 0, all_ok = 0, landed = 0, within = 0;
   std::array<StreamedOutput, kMcOutputCount> outputs;
   std::array<long, kMcOutputCount> no_value{};
   struct Kept {
@@ -490,11 +493,14 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
       for (std::size_t r = 0; r < std::size(kRanked); ++r) row.ranked[r] = value(s, kRanked[r]);
       kept.push_back(std::move(row));
     }
-    const bool a = std::abs(s.outputs[kApogee] - req.apogee) <= req.apogee_tolerance;
-    const bool mm = s.outputs[kMarginMin] >= req.static_margin_min &&
-                    s.outputs[kMarginMax] <= req.static_margin_max.value_or(INFINITY);
-    const bool r =
-        !req.min_rail_exit_speed || s.outputs[kRailExitSpeed] >= *req.min_rail_exit_speed;
+    graded.margins(s.outputs, margins.data());
+    bool all = true;
+    for (std::size_t i = 0; i < graded.size(); ++i) {
+      const bool m_i = graded.met(i, margins.data());
+      met[i] += m_i;
+      all = all && m_i;
+    }
+    all_ok += all;
     const Eigen::Vector2d landing = landing_of(s);
     if (landing.allFinite()) {
       ++landed;
@@ -503,10 +509,6 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
       if (req.landing_radius) within += landing.norm() <= *req.landing_radius;
       if (s.index < kKeptSamples) kept_landings.emplace_back(s.index, landing);
     }
-    apogee_ok += a;
-    margin_ok += mm;
-    rail_ok += r;
-    all_ok += a && mm && r;
   });
   m.failed = m.samples - ok;
   for (StreamedOutput& o : outputs) o.prepare(40);
@@ -558,13 +560,11 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   for (int k = 0; k < kMcOutputCount; ++k) {
     m.statistics[static_cast<std::size_t>(k)] = outputs[static_cast<std::size_t>(k)].result();
   }
-  const auto add = [&](const char* name, long met) {
-    m.probabilities.push_back({name, met, wilson_interval(met, m.samples)});
+  const auto add = [&](const std::string& name, long n) {
+    m.probabilities.push_back({name, n, wilson_interval(n, m.samples)});
   };
-  add("apogee within the band", apogee_ok);
-  add("static margin within the band over the ascent", margin_ok);
-  // Only when a minimum rail-exit speed is configured (requirements.min_rail_exit_speed).
-  if (req.min_rail_exit_speed) add("rail-exit speed above the minimum", rail_ok);
+  // The rail-exit speed only when a minimum is configured (requirements.min_rail_exit_speed).
+  for (std::size_t i = 0; i < graded.size(); ++i) add(graded.name(i), met[i]);
   add("all requirements together", all_ok);
   // Flights to landing: P(landing within the radius of the site), a failed sample or one that
   // did not land counting as outside, as for the others.

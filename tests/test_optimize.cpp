@@ -493,3 +493,29 @@ TEST_CASE("derive reports the motor that was flown for each impulse", "[optimize
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("A design on the ballast's floor is the parts' mass exactly, not a rounding below",
+          "[optimize]") {
+  // tests/data/design/second_rocket.yaml's optimum has no ballast left; the solver returned an
+  // empty mass 1e-13 kg below its parts, which the mass model (and the design file written
+  // from it) refused. design_config puts such a point on the floor; a point clearly below
+  // (10 g) stays below and is refused.
+  const Config c =
+      load_config_file(std::string(CALIBER_SOURCE_DIR) + "/tests/data/design/second_rocket.yaml");
+  const DesignProblem problem(c);
+  DesignPoint p;
+  p.impulse = c.motor.total_impulse();
+  p.fin_size =
+      c.rocket.fins.shape == FinShape::clipped_delta ? c.rocket.fins.size : c.rocket.fins.span;
+  p.empty_mass = c.rocket.mass.empty;
+  const double slack = problem.evaluate(p).structure_slack;  // the ballast at the file's mass
+  REQUIRE(slack > 0.0);
+  p.empty_mass = c.rocket.mass.empty - slack - 1e-13;
+  const Config floor = problem.design_config(p);
+  CHECK(floor.rocket.mass.empty >= p.empty_mass);
+  CHECK(floor.rocket.mass.empty == Approx(c.rocket.mass.empty - slack).epsilon(1e-12));
+  CHECK_NOTHROW(floor.mass_model());
+  p.empty_mass = c.rocket.mass.empty - slack - 0.01;
+  CHECK_THROWS_WITH(problem.design_config(p).mass_model(),
+                    Catch::Contains("the ballast that makes up the difference cannot be negative"));
+}
