@@ -156,6 +156,7 @@ Verification verify_with_6dof(const Config& config, SolverKind solver, double to
     s.target_2dof = c.requirements.apogee;
     s.margin_min_2dof = c.requirements.static_margin_min;
     s.margin_max_2dof = c.requirements.static_margin_max;
+    s.max_mach_2dof = c.requirements.max_mach;
     s.solution = solve_requirements(c, solver);
     const DesignProblem problem(c);
     const DesignEvaluation e = problem.evaluate(s.solution.result.point);
@@ -175,11 +176,16 @@ Verification verify_with_6dof(const Config& config, SolverKind solver, double to
     const bool min_ok = v.six.margins.min.margin >= want.static_margin_min;
     const bool max_ok =
         !want.static_margin_max || v.six.margins.max.margin <= *want.static_margin_max;
+    // The Mach limit likewise: a design the 2DOF holds at the limit flies a hair faster in the
+    // 6DOF (its drag at angle of attack, its wind); the 2DOF limit is lowered by the excess.
+    const double d_mach = v.six.result.flight.max_mach - e.flight.max_mach;
+    const bool mach_ok = v.six.result.flight.max_mach <= want.max_mach;
     // A least-violation design violates the band in the 2DOF already: only its apogee is
     // corrected.
     const bool correct_band = s.solution.feasible;
-    if (std::abs(miss) <= tolerance && ((min_ok && max_ok) || !correct_band)) break;
+    if (std::abs(miss) <= tolerance && ((min_ok && max_ok && mach_ok) || !correct_band)) break;
     c.requirements.apogee -= miss;  // aim the 2DOF where the 6DOF lands on target
+    if (correct_band && !mach_ok) c.requirements.max_mach = want.max_mach - d_mach - kMachInset;
     if (correct_band && !min_ok) {
       c.requirements.static_margin_min = want.static_margin_min - d_min + kBandInset;
     }

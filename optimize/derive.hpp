@@ -62,6 +62,7 @@ struct VerificationStep {
   double target_2dof = 0.0;               ///< [m] apogee target given to the 2DOF optimizer
   double margin_min_2dof = 0.0;           ///< [cal] band given to the 2DOF optimizer
   std::optional<double> margin_max_2dof;  ///< [cal]
+  double max_mach_2dof = 0.0;             ///< the 2DOF's Mach limit
   DesignSolution solution;
   double apogee_2dof = 0.0, apogee_6dof = NAN;  ///< [m]
 };
@@ -77,11 +78,14 @@ SixDofCheck check_with_6dof(const Config& design);
 
 /// [cal] how far inside the band the verification loop aims a margin it corrects.
 constexpr double kBandInset = 1e-3;
+/// How far below the Mach limit the loop aims the 6DOF's Mach when it corrects it.
+constexpr double kMachInset = 1e-4;
 
 /// Optimizes with the 2DOF (solve_requirements: the least-violation design when nothing is
 /// feasible), flies the design with the 6DOF and corrects the 2DOF's target by the 6DOF's
 /// miss until the 6DOF apogee is within `tolerance` [m] of the requirement, and the band by
-/// the 6DOF's margin differences until its margin over the ascent is in the band (at most
+/// the 6DOF's margin differences until its margin over the ascent is in the band, and the
+/// Mach limit by the 6DOF's excess over the 2DOF's Mach until the 6DOF keeps it (at most
 /// `max_iterations`), or the 6DOF fails.
 Verification verify_with_6dof(const Config& config, SolverKind solver, double tolerance = 5.0,
                               int max_iterations = 8);

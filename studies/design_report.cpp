@@ -1,5 +1,7 @@
 #include "studies/design_report.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -522,10 +524,20 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   Config c = source.load(overrides);
   DesignJob job;
   job.name = c.name;
+  // Progress on a terminal (stderr, quiet when piped): each stage as it starts and how long
+  // it took; the Monte Carlo adds its own line with samples and ETA.
+  const bool show = isatty(STDERR_FILENO) != 0;
+  const int stages = c.motor_spec.catalog ? 6 : 5;
   auto timed = [&](const std::string& name, auto&& f) {
+    const int at = static_cast<int>(job.stages.size()) + 1;
+    if (show) std::fprintf(stderr, "caliber design: stage %d/%d, %s\n", at, stages, name.c_str());
     const auto t0 = clock::now();
     auto r = f();
-    job.stages.push_back({name, std::chrono::duration<double>(clock::now() - t0).count()});
+    const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    job.stages.push_back({name, seconds});
+    if (show) {
+      std::fprintf(stderr, "caliber design: stage %d/%d done in %.1f s\n", at, stages, seconds);
+    }
     return r;
   };
   if (c.motor_spec.catalog) {

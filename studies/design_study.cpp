@@ -351,6 +351,7 @@ OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) 
     base.requirements.apogee = last.target_2dof;
     base.requirements.static_margin_min = last.margin_min_2dof;
     base.requirements.static_margin_max = last.margin_max_2dof;
+    base.requirements.max_mach = last.max_mach_2dof;
   } else {
     s.solution = solve_requirements(c, o.solver);
   }

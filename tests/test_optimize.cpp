@@ -519,3 +519,24 @@ TEST_CASE("A design on the ballast's floor is the parts' mass exactly, not a rou
   CHECK_THROWS_WITH(problem.design_config(p).mass_model(),
                     Catch::Contains("the ballast that makes up the difference cannot be negative"));
 }
+
+TEST_CASE("The verification loop lowers the 2DOF's Mach limit until the 6DOF keeps it",
+          "[optimize]") {
+  // The example with the drag build-up and a 3.5 cal upper bound: the 2DOF optimum sits on
+  // the Mach limit (0.8) and the 6DOF flew 0.801 there, failing its check. The loop lowers
+  // the 2DOF's limit by the 6DOF's excess: the 6DOF then keeps 0.8 and the verdict passes.
+  const Config c = load_example_config(
+      {{"aerodynamics.cd", "build-up"}, {"requirements.static_margin_max", "3.5"}});
+  const Verification v = verify_with_6dof(c, SolverKind::slsqp);
+  REQUIRE(v.six.error.empty());
+  REQUIRE(v.steps.size() >= 2);
+  CHECK(v.steps.front().max_mach_2dof == 0.8);
+  CHECK(v.steps.back().max_mach_2dof < 0.8);
+  CHECK(v.steps.back().max_mach_2dof > 0.79);  // by the excess, a few thousandths
+  CHECK(v.six.result.flight.max_mach <= 0.8);
+  CHECK(v.six.result.flight.apogee == Approx(3000.0).margin(5.0));
+  const DesignProblem p(c);
+  const Verdict verdict =
+      make_verdict(p, p.evaluate(v.steps.back().solution.result.point), v.six, std::nullopt);
+  CHECK(verdict.meets_every_requirement);
+}
