@@ -166,9 +166,9 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
   v.meets_every_requirement = all && v.six_dof_checked;
   const std::vector<std::string> failed = v.failures();
   if (v.meets_every_requirement) {
-    v.summary =
-        "The design meets every requirement in the 2DOF optimum and its 6DOF check" +
-        std::string(mc ? ", and in the Monte Carlo check." : " (no Monte Carlo check was run).");
+    v.summary = "The design meets every requirement in the 2DOF optimum and its 6DOF check" +
+                std::string(mc ? ", and in the Monte Carlo check."
+                               : " (the Monte Carlo check is not part of this verdict).");
   } else if (failed.empty()) {
     v.summary = "The 2DOF optimum meets every requirement; it has not been checked in 6DOF.";
   } else {

@@ -391,6 +391,12 @@ std::pair<double, double> liftoff_burnout_mach(const Flight6DOutput& six) {
 }  // namespace
 
 MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
+  // The team's own uncertainty model when the file has one (what the max-probability
+  // objective optimizes against, and what `caliber mc` flies); else the framework's.
+  if (loaded.monte_carlo &&
+      (!loaded.monte_carlo->parameters.empty() || loaded.monte_carlo->aero_error)) {
+    return *loaded.monte_carlo;
+  }
   MonteCarloConfig study = default_robustness_study(design);
   if (loaded.monte_carlo) {
     study.samples = loaded.monte_carlo->samples;
@@ -596,8 +602,15 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const MonteCarloConfig study = design_job_study(c, job.design);
   McRunSettings settings;
   settings.threads = threads;
+  // A study's nominal changes (e.g. no wind) apply to the design it flies, as in `caliber mc`.
+  Config mc_design = job.design;
+  if (!study.nominal.empty()) {
+    std::vector<Override> changes;
+    for (const auto& [path, value] : study.nominal) changes.push_back({path, value});
+    mc_design = ConfigSource::file((dir / "optimize" / "design.yaml").string()).load(changes);
+  }
   McRun mc = timed("Monte Carlo robustness check",
-                   [&] { return run_monte_carlo_run(job.design, study, settings, dir / "mc"); });
+                   [&] { return run_monte_carlo_run(mc_design, study, settings, dir / "mc"); });
   job.mc_text = std::move(mc.text);
   job.mc = std::move(mc.summary);
   // The verdict: the 2DOF optimum, the 6DOF check of the same design and the Monte Carlo's

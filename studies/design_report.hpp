@@ -62,9 +62,10 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
 /// and seed 4 unless the design has a monte_carlo section.
 MonteCarloConfig default_robustness_study(const Config& design);
 
-/// The study the main job runs: the default robustness study about the optimized `design`,
-/// with the samples and seed of the configuration the user gave (`loaded`: monte_carlo.samples
-/// and monte_carlo.seed from the design file or --set).
+/// The study the main job runs: the design file's own monte_carlo section when it varies
+/// something (parameters or aero_error), else the default robustness study about the
+/// optimized `design` with the samples and seed of the configuration the user gave (`loaded`:
+/// monte_carlo.samples and monte_carlo.seed from the design file or --set).
 MonteCarloConfig design_job_study(const Config& loaded, const Config& design);
 
 /// SVG side view of the rocket (nose profile, body, fins) with the CG (loaded and empty) and

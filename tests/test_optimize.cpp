@@ -353,7 +353,7 @@ TEST_CASE("The verdict names each failed check and where it fails", "[optimize]"
   // The verification loop lands the 6DOF on the apogee and inside the band.
   const Verdict ok = make_verdict(p, two, v.six, std::nullopt);
   CHECK(ok.meets_every_requirement);
-  CHECK_THAT(ok.summary, Contains("no Monte Carlo check was run"));
+  CHECK_THAT(ok.summary, Contains("the Monte Carlo check is not part of this verdict"));
   CHECK(v.six.result.flight.apogee == Approx(3000.0).margin(5.0));
   // A Monte Carlo below the required 90 %: the verdict fails, naming it.
   const Verdict mc = make_verdict(p, two, v.six, MonteCarloOutcome{1000, 4, 0.001, 0.01});

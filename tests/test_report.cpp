@@ -41,6 +41,17 @@ TEST_CASE("The main job's study takes the samples and seed the user gave", "[rep
   const MonteCarloConfig b = design_job_study(plain, plain);
   CHECK(b.samples == 20000);
   CHECK(b.seed == 4);
+  // A file that writes its own uncertainty model: the job flies that model (what `caliber mc`
+  // and the max-probability objective use), not the framework's.
+  const Config own = load_example_config(
+      {{"monte_carlo.name", "ours"},
+       {"monte_carlo.aero_error", "{distribution: uniform, min: -0.1, max: 0.1}"}});
+  REQUIRE(own.monte_carlo);
+  const MonteCarloConfig c = design_job_study(own, plain);
+  CHECK(c.name == "ours");
+  CHECK(c.parameters.empty());
+  REQUIRE(c.aero_error);
+  CHECK(c.aero_error->b == 0.1);
 }
 
 TEST_CASE("The default robustness study is the framework's group 4 about the design", "[report]") {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "lib/core/errors.hpp"
+#include "lib/core/numbers.hpp"
 #include "lib/core/units.hpp"
 
 using namespace caliber;
@@ -55,4 +56,17 @@ TEST_CASE("Displayed values follow the chosen unit system", "[units]") {
   CHECK(to_display(3048.0, Quantity::length, UnitSystem::si) == 3048.0);
   CHECK(to_display(kPi / 2, Quantity::angle, UnitSystem::si) == Approx(90.0));
   CHECK(display_unit(Quantity::angle, UnitSystem::imperial) == "deg");
+}
+
+TEST_CASE("Fixed-point prints give a value that rounds to zero no sign", "[units][numbers]") {
+  // printf's "%.3f" of -1e-6 is "-0.000", which a requirement table reads as a violated margin.
+  CHECK(format_fixed("%.3f", -1e-6) == "0.000");
+  CHECK(format_fixed("%7.3f", -1e-6) == "  0.000");  // the field keeps its width
+  CHECK(format_fixed("%+.2f", -1e-4) == "+0.00");
+  CHECK(format_fixed("%.3f", -0.0) == "0.000");
+  // Values that do not round to zero keep their sign and text.
+  CHECK(format_fixed("%.3f", -0.0005) == "-0.001");
+  CHECK(format_fixed("%.3f cal", -1.25) == "-1.250 cal");
+  CHECK(format_fixed("%.1e", -1e-6) == "-1.0e-06");
+  CHECK(format_fixed("%.3f", -INFINITY) == "-inf");
 }

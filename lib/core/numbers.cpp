@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string_view>
 
 #include "lib/core/errors.hpp"
 
@@ -91,7 +92,20 @@ std::string format_number(double x) {
 std::string format_fixed(const char* format, double x) {
   std::array<char, 64> buf{};
   std::snprintf(buf.data(), buf.size(), format, x);
-  return std::string(buf.data());
+  std::string out(buf.data());
+  // A value that rounds to zero is printed without a sign ("-0.000" reads as a violation).
+  const std::size_t minus = out.find('-');
+  if (minus != std::string::npos && out.find_first_of("123456789", minus) == std::string::npos &&
+      std::isfinite(x)) {
+    if (std::string_view(format).find('+') != std::string_view::npos) {
+      out[minus] = '+';  // "%+.2f": the sign of a positive zero
+    } else if (minus > 0 && out[minus - 1] == ' ') {
+      out[minus] = ' ';  // a padded field ("%7.3f") keeps its width
+    } else {
+      out.erase(minus, 1);
+    }
+  }
+  return out;
 }
 
 }  // namespace caliber
