@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages caliber builds and runs with, if any is missing.
 # Runs as root, or through sudo when that is available.
-# Usage: scripts/setup-debian.sh [--fuzz]   (--fuzz: also clang and libFuzzer, for scripts/fuzz.sh)
+# Usage: scripts/setup-debian.sh [--fuzz | --report]
+#   --fuzz: also clang and libFuzzer, for scripts/fuzz.sh
+#   --report: also headless Chromium, for the test that renders report.html (skipped without it)
 set -euo pipefail
 
 packages=(
@@ -19,6 +21,9 @@ packages=(
 if [ "${1:-}" = "--fuzz" ]; then
   # clang 14 with its runtimes (libFuzzer, ASan, UBSan) and its OpenMP, for the fuzz targets.
   packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
+if [ "${1:-}" = "--report" ]; then
+  packages+=(chromium fonts-dejavu-core)
 fi
 
 missing=()

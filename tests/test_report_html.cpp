@@ -356,6 +356,7 @@ TEST_CASE("report.html renders in Chromium at 1000 and 1400 px without sideways 
     const std::string shot = "shot_" + std::to_string(width) + ".png";
     const ProgramRun r = run_program(
         {"timeout", "120", chromium, "--headless", "--no-sandbox", "--disable-gpu",
+         "--disable-dev-shm-usage",  // a container's small /dev/shm crashes Chromium
          "--hide-scrollbars", "--no-first-run", "--disable-extensions",
          "--disable-background-networking", "--user-data-dir=" + (dir / "profile").string(),
          "--window-size=" + std::to_string(width) + ",2000",
