@@ -559,8 +559,6 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     }
     c = with_catalog_motor(c, catalog.best()->motor);
   }
-  job.derive_text = timed("requirement derivation (2DOF map)",
-                          [&] { return run_derive_study(c, 15, 15, dir / "derive"); });
   const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
     return run_optimize_study(c, true, true, dir / "optimize");
   });
@@ -578,6 +576,13 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     job.evaluation = *robust_two;
     robust_six = check_with_6dof(opt.design);
   }
+  // The requirement map, with the chosen design marked on it.
+  const DesignPoint& chosen = job.evaluation.point;
+  const MapMark mark{chosen.impulse, chosen.empty_mass,
+                     "design: " + fixed("%.0f", chosen.impulse) + " N s, " +
+                         fixed("%.2f", chosen.empty_mass) + " kg"};
+  job.derive_text = timed("requirement derivation (2DOF map)",
+                          [&] { return run_derive_study(c, 15, 15, dir / "derive", {mark}); });
   job.free_names = optimized.study.free_names;
   job.at_bounds = optimized.study.at_bounds;
   job.design = load_config_file((dir / "optimize" / "design.yaml").string());

@@ -116,7 +116,7 @@ std::string mass_intervals_csv(const DeriveStudy& s) {
   return csv.take();
 }
 
-std::string derive_gnuplot_script(const DeriveStudy& s) {
+std::string derive_gnuplot_script(const DeriveStudy& s, const std::vector<MapMark>& marks) {
   const RequirementsConfig& r = s.requirements;
   const std::string low = format_number(r.apogee - r.apogee_tolerance);
   const std::string high = format_number(r.apogee + r.apogee_tolerance);
@@ -134,12 +134,32 @@ std::string derive_gnuplot_script(const DeriveStudy& s) {
      << low << "," << high
      << "\nset table 'band.dat'\nsplot 'requirement_map.csv' skip 1 using 1:2:3\nunset table\n"
         "set datafile separator whitespace\nunset key\nset grid\n"
-        "plot 'contours.dat' using 1:2 with lines lc 'gray', 'band.dat' using 1:2 with lines lw "
-        "3 lc 'red'\n";
+        "set style textbox opaque noborder\n";
+  // Each contour labelled with its level at every 12th of its points (the table's third
+  // column is the level); the marks as points, their labels beside them.
+  for (const MapMark& m : marks) {
+    std::string label = m.label;
+    for (char& ch : label) {
+      if (ch == '\'' || ch == '\n') ch = ' ';
+    }
+    gp << "set label '" << label << "' at " << format_number(m.impulse) << ","
+       << format_number(m.empty_mass) << " offset 1.2,0.6 front tc 'blue'\n";
+  }
+  gp << "plot 'contours.dat' using 1:2 with lines lc 'gray', 'band.dat' using 1:2 with lines lw "
+        "3 lc 'red', 'contours.dat' every 12 using 1:2:(sprintf('%.0f', $3)) with labels boxed "
+        "font ',8' tc 'gray30'";
+  if (!marks.empty()) gp << ", '-' using 1:2 with points pt 7 ps 2 lc 'blue'";
+  gp << "\n";
+  if (!marks.empty()) {
+    for (const MapMark& m : marks)
+      gp << format_number(m.impulse) << " " << format_number(m.empty_mass) << "\n";
+    gp << "e\n";
+  }
   return gp.str();
 }
 
-std::string run_derive_study(const Config& c, int ni, int nm, const std::filesystem::path& dir) {
+std::string run_derive_study(const Config& c, int ni, int nm, const std::filesystem::path& dir,
+                             const std::vector<MapMark>& marks) {
   make_output_dir(dir);
   const DeriveStudy s = compute_derive_study(c, ni, nm);
   write_text_file(dir / "requirement_map.csv", requirement_map_csv(s));
@@ -147,7 +167,7 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
   bool plotted = false;
   if (gnuplot_available()) {
-    write_text_file(dir / "derive.gp", derive_gnuplot_script(s));
+    write_text_file(dir / "derive.gp", derive_gnuplot_script(s, marks));
     plotted = run_gnuplot(dir / "derive.gp");
   }
   return format_derive_text(s) + "wrote " + dir.string() +

@@ -50,12 +50,20 @@ std::string requirement_map_csv(const DeriveStudy& study);
 /// mass_intervals.csv: per impulse, the motor and the empty-mass interval (edges that are the
 /// bound flagged).
 std::string mass_intervals_csv(const DeriveStudy& study);
-std::string derive_gnuplot_script(const DeriveStudy& study);
+/// A design to mark on the requirement map: its total impulse [N s] and empty mass [kg].
+struct MapMark {
+  double impulse = 0.0, empty_mass = 0.0;
+  std::string label;
+};
+/// derive.gp: the apogee's contours, each labelled with its level, the band in bold, and the
+/// marks (the chosen design) as points with their labels.
+std::string derive_gnuplot_script(const DeriveStudy& study, const std::vector<MapMark>& marks = {});
 
 /// Computes the map, writes requirement_map.csv, mass_intervals.csv, the resolved
-/// configuration and the plot to `dir`, and returns the printed text.
+/// configuration and the plot (with the marks) to `dir`, and returns the printed text.
 std::string run_derive_study(const Config& config, int impulse_points, int mass_points,
-                             const std::filesystem::path& dir);
+                             const std::filesystem::path& dir,
+                             const std::vector<MapMark>& marks = {});
 
 /// One design of the max-probability comparison: its variables and its probabilities in the loop
 /// (the common 2DOF samples) and in the fresh Monte Carlo (another seed, the 6DOF).

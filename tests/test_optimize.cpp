@@ -540,3 +540,17 @@ TEST_CASE("The verification loop lowers the 2DOF's Mach limit until the 6DOF kee
       make_verdict(p, p.evaluate(v.steps.back().solution.result.point), v.six, std::nullopt);
   CHECK(verdict.meets_every_requirement);
 }
+
+TEST_CASE("The requirement map labels its contours and marks the chosen design", "[optimize]") {
+  // Issue 16: contour lines that carry no values and no mark of the design.
+  const DeriveStudy s = compute_derive_study(load_example_config(), 3, 2);
+  const std::string plain = derive_gnuplot_script(s);
+  CHECK_THAT(plain, Contains("with labels boxed"));  // each contour's level on it
+  CHECK_THAT(plain, !Contains("with points"));
+  const std::string marked =
+      derive_gnuplot_script(s, {{7984.2, 23.15, "design: 7984 N s, 23.15 kg"}});
+  CHECK_THAT(marked, Contains("set label 'design: 7984 N s, 23.15 kg' at 7984.2,23.15"));
+  CHECK_THAT(marked, Contains("'-' using 1:2 with points") && Contains("\n7984.2 23.15\ne\n"));
+  // A quote in a label cannot end gnuplot's string.
+  CHECK_THAT(derive_gnuplot_script(s, {{1, 2, "it's"}}), Contains("set label 'it s'"));
+}
