@@ -462,8 +462,10 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
   report.heading("Design");
   if (job.liftoff_mach > 0.0) {
     report.svg(rocket_profile_svg(job.design, job.liftoff_mach, job.burnout_mach), "profile.svg",
-               "side view with the CG and the CP (alpha 0) at lift-off (rail exit, loaded) and "
-               "at burnout (empty), at the Mach of the 6DOF flight");
+               "side view with the CG loaded (at ignition) and empty (at burnout) and the CP "
+               "(alpha 0) at the 6DOF flight's rail-exit and burnout Mach; the margins drawn take "
+               "those CGs, the requirement table's take the CG of each instant (at rail exit "
+               "the motor has already burned a little)");
   } else {
     report.svg(rocket_profile_svg(job.design), "profile.svg",
                "side view with the CG (loaded, empty) and the CP at Mach 0.3");

@@ -258,9 +258,11 @@ void check_samples_identity(const std::filesystem::path& id_file, const std::str
   found << in.rdbuf();
   const std::string text = found.str();
   static const char* names[] = {"seed", "model", "design", "study"};
-  static const char* what[] = {"another seed", "another flight model",
-                               "another design (a value of the design file or --set differs)",
-                               "another uncertainty model"};
+  static const char* what[] = {
+      "another seed", "another flight model",
+      "another design (a value of the design file, of --set or of the study's nominal "
+      "changes differs)",
+      "another uncertainty model"};
   for (int k = 0; k < 4; ++k) {
     const auto line = [&](const std::string& t) {
       const std::string key = std::string(names[k]) + "=";
