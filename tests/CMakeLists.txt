@@ -55,9 +55,10 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 
 # GCC 12 with -O2 and the sanitizers reports -Wmaybe-uninitialized inside libstdc++'s
-# std::function as instantiated by Catch2's std::regex use (a false positive of the
-# optimiser, not in our code); it is silenced for Catch2's main only.
-set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+# std::function as instantiated by std::regex (a false positive of the optimiser, not in our
+# code); it is silenced for the files that use std::regex only: Catch2's main and two tests.
+set_source_files_properties(main.cpp test_catalog.cpp test_report_html.cpp
+  PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # lib/'s physics stays free of the configuration (issue: one schema, lib/ by domain).
 add_test(NAME architecture COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
