@@ -11,6 +11,7 @@
 #include "lib/aero/aero_model.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
+#include "lib/environment/atmosphere.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/datcom.hpp"
 #include "sim/flight6d.hpp"
@@ -701,5 +702,12 @@ TEST_CASE("The fin study's largest launch wind stops at the model's 30 degrees a
   CHECK_FALSE(strict.max_wind_beyond);
   CHECK(strict.max_wind > 0.0);
   CHECK(strict.max_wind < 5.0);
+  // At the wind found the margin at rail exit (loaded CG, alpha atan(w / V)) is the bound.
+  const Config c = load_example_config();
+  const double v = strict.rail_exit_speed;
+  const double a_site = Atmosphere(c.site.temperature_offset).at(c.site.altitude).speed_of_sound;
+  const double sm = aero_model(c).static_margin(std::atan2(strict.max_wind, v), v / a_site,
+                                                c.mass_model().loaded().cg);
+  CHECK(sm == Approx(1.8).margin(1e-6));
   CHECK_THAT(strict.text, !Catch::Contains("is beyond"));
 }
