@@ -55,7 +55,7 @@ int run_import_command(const ImportOptions& o) {
   std::ostringstream done;
   done << "wrote " << o.out << ": " << c.name << ", " << c.rocket.body.size() << " body parts, "
        << 1 + c.rocket.more_fins.size() << " fin set(s), " << c.rocket.mass.components.size()
-       << " mass items (" << format_number(c.rocket.mass.empty) << " kg empty), motor "
+       << " mass items (" << format_fixed("%.3f", c.rocket.mass.empty) << " kg empty), motor "
        << c.motor.name()
        << (c.recovery ? ", " + std::to_string(c.recovery->parachutes.size()) + " parachute(s)"
                       : std::string())
