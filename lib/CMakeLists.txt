@@ -3,7 +3,8 @@
 # caliber_formats reads the files users have (no YAML); caliber_config is the one boundary
 # where the design file becomes those parameter structs.
 
-add_library(caliber_core core/numbers.cpp core/random.cpp core/text_lines.cpp core/units.cpp)
+add_library(caliber_core core/numbers.cpp core/progress.cpp core/random.cpp core/text_lines.cpp
+            core/units.cpp)
 target_include_directories(caliber_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(caliber_core PUBLIC Eigen3::Eigen)
 

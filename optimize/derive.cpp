@@ -48,7 +48,8 @@ void resize_fins(const DesignProblem& p, MapPoint& pt, double d0) {
 
 }  // namespace
 
-RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm, bool fins) {
+RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm, bool fins,
+                                   const ProgressFn& progress) {
   const OptimizationConfig& o = p.config().optimization;
   const RequirementsConfig& r = p.config().requirements;
   const double d0 = p.point(p.start()).fin_size;
@@ -57,6 +58,11 @@ RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm, bool 
     map.impulses.push_back(o.impulse.min + (o.impulse.max - o.impulse.min) * i / (ni - 1));
   for (int j = 0; j < nm; ++j)
     map.masses.push_back(o.empty_mass.min + (o.empty_mass.max - o.empty_mass.min) * j / (nm - 1));
+  const long steps = static_cast<long>(ni) * (nm + 1);
+  long done = 0;
+  auto step = [&] {
+    if (progress) progress(++done, steps);
+  };
   auto fly = [&](double impulse, double mass) {
     MapPoint pt;
     pt.impulse = impulse;
@@ -84,6 +90,7 @@ RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm, bool 
         }
       }
       map.grid.push_back(pt);
+      step();
     }
   }
   const double low = r.apogee - r.apogee_tolerance, high = r.apogee + r.apogee_tolerance;
@@ -122,6 +129,7 @@ RequirementMap derive_requirements(const DesignProblem& p, int ni, int nm, bool 
       }
     }
     map.intervals.push_back(iv);
+    step();
   }
   return map;
 }

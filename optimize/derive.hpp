@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/core/progress.hpp"
 #include "optimize/design_problem.hpp"
 #include "optimize/diagnosis.hpp"
 #include "optimize/solvers.hpp"
@@ -52,9 +53,11 @@ struct RequirementMap {
 
 /// Flies the grid (fin size at its nominal value, then re-sized per point when `fins` is set)
 /// and root-solves the band edges apogee(m) = target -+ tolerance for each impulse (apogee
-/// falls with mass).
+/// falls with mass). `progress` hears of each grid point and each impulse's interval flown
+/// (impulse_points * (mass_points + 1) steps).
 RequirementMap derive_requirements(const DesignProblem& problem, int impulse_points,
-                                   int mass_points, bool fins = true);
+                                   int mass_points, bool fins = true,
+                                   const ProgressFn& progress = {});
 
 /// One pass of the verification loop.
 struct VerificationStep {

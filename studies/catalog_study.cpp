@@ -1,12 +1,13 @@
 #include "studies/catalog_study.hpp"
 
 #include <omp.h>
-#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "lib/core/errors.hpp"
@@ -168,7 +169,7 @@ std::string motor_fit_problem(const Config& design, const MotorCatalogConfig& k,
   return "";
 }
 
-CatalogStudy compute_catalog_study(const Config& design, int threads) {
+CatalogStudy compute_catalog_study(const Config& design, int threads, const ProgressFn& progress) {
   if (!design.motor_spec.catalog) {
     throw InputError(design.name + ": no motor.catalog section: nothing to choose from");
   }
@@ -199,8 +200,14 @@ CatalogStudy compute_catalog_study(const Config& design, int threads) {
   // Each candidate is its own optimization (no state shared between them): a parallel loop
   // whose results land in fixed slots, so the ranking is the same for any thread count.
   const int n = static_cast<int>(s.ranked.size());
-  const bool show = isatty(STDERR_FILENO) != 0;
-  int done = 0;
+  const int top = std::min(k.top, n);
+  // Steps: every candidate's 2DOF optimization, then the best ones' 6DOF loop.
+  const long steps = n + top;
+  std::atomic<long> done{0};
+  auto step = [&] {
+    const long at = ++done;
+    if (progress) progress(at, steps);
+  };
   const double lowest = design.requirements.apogee - design.requirements.apogee_tolerance;
 #pragma omp parallel for schedule(dynamic) \
     num_threads(threads > 0 ? threads : omp_get_max_threads())
@@ -216,25 +223,18 @@ CatalogStudy compute_catalog_study(const Config& design, int threads) {
     } else {
       optimize_candidate(design, c, false);
     }
-#pragma omp critical(catalog_progress)
-    {
-      ++done;
-      if (show) {
-        std::fprintf(stderr, "\rcaliber: motor %d/%d optimized   %s", done, n,
-                     done == n ? "\n" : "");
-      }
-    }
+    step();
   }
   std::sort(s.ranked.begin(), s.ranked.end(), better);
 
   // The best ones again with the 6DOF verification loop (the 2DOF target and band corrected by
   // the 6DOF's misses) and the verdict of both, then ranked among themselves on it.
-  const int top = std::min(k.top, n);
 #pragma omp parallel for schedule(dynamic) \
     num_threads(threads > 0 ? threads : omp_get_max_threads())
   for (int i = 0; i < top; ++i) {
     CatalogCandidate& c = s.ranked[static_cast<std::size_t>(i)];
     if (c.error.empty() && c.unreachable.empty()) optimize_candidate(design, c, true);
+    step();
   }
   std::sort(s.ranked.begin(), s.ranked.begin() + top, better);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -354,10 +354,13 @@ std::string catalog_ranking_csv(const CatalogStudy& s) {
   return w.str();
 }
 
-CatalogStudy run_catalog_study(const Config& design, int threads,
-                               const std::filesystem::path& dir) {
+CatalogStudy run_catalog_study(const Config& design, int threads, const std::filesystem::path& dir,
+                               const ProgressFn& progress) {
   make_output_dir(dir);
-  CatalogStudy s = compute_catalog_study(design, threads);
+  std::optional<ProgressLine> own;
+  if (!progress) own.emplace("caliber: motor selection", "optimizations", 0);
+  CatalogStudy s = compute_catalog_study(design, threads, progress ? progress : own->fn());
+  if (own) own->finish();
   write_text_file(dir / "catalog_ranking.csv", catalog_ranking_csv(s));
   return s;
 }

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "lib/core/progress.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/motor_catalog.hpp"
 #include "studies/design_study.hpp"
@@ -57,14 +58,19 @@ std::string motor_fit_problem(const Config& design, const MotorCatalogConfig& se
 /// Runs the search of a design with a motor.catalog section on `threads` OpenMP threads (0:
 /// all). The same ranking for any thread count. Throws InputError when the design has no
 /// catalog section or the catalog folder cannot be read.
-CatalogStudy compute_catalog_study(const Config& design, int threads);
+/// `progress` hears of each candidate optimized (the 2DOF pass of all, then the 6DOF loop of the
+/// best `top`), from the loop's threads.
+CatalogStudy compute_catalog_study(const Config& design, int threads,
+                                   const ProgressFn& progress = {});
 
 /// The ranked table and what was left out, as printed.
 std::string format_catalog_text(const CatalogStudy& study);
 /// catalog_ranking.csv: one row per fitted motor in rank order, SI units in the header.
 std::string catalog_ranking_csv(const CatalogStudy& study);
-/// Runs the search, writes DIR/catalog_ranking.csv and returns the study.
-CatalogStudy run_catalog_study(const Config& design, int threads, const std::filesystem::path& dir);
+/// Runs the search, writes DIR/catalog_ranking.csv and returns the study. Progress goes to
+/// `progress`, or with none to a line of its own on a terminal.
+CatalogStudy run_catalog_study(const Config& design, int threads, const std::filesystem::path& dir,
+                               const ProgressFn& progress = {});
 
 /// The catalog motors closest to a motor to be designed: by the distance of the logarithms of
 /// total impulse and burn time (a factor 2 off in either counts the same), at most `count`.

@@ -1,7 +1,5 @@
 #include "studies/design_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +11,7 @@
 #include "lib/aero/aero_model.hpp"
 #include "lib/aero/geometry.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/core/progress.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/config_schema.hpp"
 #include "sim/flight2d.hpp"
@@ -532,27 +531,27 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   Config c = source.load(overrides);
   DesignJob job;
   job.name = c.name;
-  // Progress on a terminal (stderr, quiet when piped): each stage as it starts and how long
-  // it took; the Monte Carlo adds its own line with samples and ETA.
-  const bool show = isatty(STDERR_FILENO) != 0;
+  // Progress on a terminal (stderr, quiet when piped): one line per stage, with the stage's
+  // steps and ETA where it counts them, ended with the time it took.
   const int stages = c.motor_spec.catalog ? 6 : 5;
-  auto timed = [&](const std::string& name, auto&& f) {
+  auto timed = [&](const std::string& name, const std::string& unit, auto&& f) {
     const int at = static_cast<int>(job.stages.size()) + 1;
-    if (show) std::fprintf(stderr, "caliber design: stage %d/%d, %s\n", at, stages, name.c_str());
+    ProgressLine line(
+        "caliber design: stage " + std::to_string(at) + "/" + std::to_string(stages) + " " + name,
+        unit, 0);
     const auto t0 = clock::now();
-    auto r = f();
+    auto r = f(line.fn());
     const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
     job.stages.push_back({name, seconds});
-    if (show) {
-      std::fprintf(stderr, "caliber design: stage %d/%d done in %.1f s\n", at, stages, seconds);
-    }
+    line.finish();
     return r;
   };
   if (c.motor_spec.catalog) {
     // A commercial motor to choose: the rest of the job runs on the best one, as it is.
-    const CatalogStudy catalog = timed("motor selection from the catalog", [&] {
-      return run_catalog_study(c, threads, dir / "catalog");
-    });
+    const CatalogStudy catalog =
+        timed("motor selection from the catalog", "optimizations", [&](const ProgressFn& progress) {
+          return run_catalog_study(c, threads, dir / "catalog", progress);
+        });
     job.catalog_text = format_catalog_text(catalog);
     if (!catalog.best()) {
       DesignJobResult none;
@@ -561,9 +560,9 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     }
     c = with_catalog_motor(c, catalog.best()->motor);
   }
-  const OptimizeOutcome optimized = timed("optimization and 6DOF verification", [&] {
-    return run_optimize_study(c, true, true, dir / "optimize");
-  });
+  const OptimizeOutcome optimized =
+      timed("optimization and 6DOF verification", "",
+            [&](const ProgressFn&) { return run_optimize_study(c, true, true, dir / "optimize"); });
   job.feasible = optimized.feasible;
   const OptimizeStudy& opt = optimized.study;
   job.optimize_text = optimized.text;
@@ -583,14 +582,16 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   const MapMark mark{chosen.impulse, chosen.empty_mass,
                      "design: " + fixed("%.0f", chosen.impulse) + " N s, " +
                          fixed("%.2f", chosen.empty_mass) + " kg"};
-  job.derive_text = timed("requirement derivation (2DOF map)",
-                          [&] { return run_derive_study(c, 15, 15, dir / "derive", {mark}); });
+  job.derive_text =
+      timed("requirement derivation (2DOF map)", "points", [&](const ProgressFn& progress) {
+        return run_derive_study(c, 15, 15, dir / "derive", {mark}, progress);
+      });
   job.free_names = optimized.study.free_names;
   job.at_bounds = optimized.study.at_bounds;
   job.design = load_config_file((dir / "optimize" / "design.yaml").string());
   write_text_file(dir / "design.yaml", read_file(dir / "optimize" / "design.yaml"));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
-  const DesignFlights flights = timed("6DOF flight of the design", [&] {
+  const DesignFlights flights = timed("6DOF flight of the design", "", [&](const ProgressFn&) {
     DesignFlights fl = fly_design(job.design);
     write_design_flights(fl, job.design.requirements, dir / "flight");
     return fl;
@@ -600,7 +601,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   job.flight_6dof = flights.six.result;
   if (flights.error.empty())
     std::tie(job.liftoff_mach, job.burnout_mach) = liftoff_burnout_mach(flights.six);
-  job.fins_text = timed("fin-sizing study", [&] {
+  job.fins_text = timed("fin-sizing study", "", [&](const ProgressFn&) {
     return run_fin_sizing(
                ConfigSource{resolved_config_yaml(job.design), "design.yaml", dir.string()}, {},
                dir / "fins")
@@ -616,8 +617,10 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     for (const auto& [path, value] : study.nominal) changes.push_back({path, value});
     mc_design = ConfigSource::file((dir / "optimize" / "design.yaml").string()).load(changes);
   }
-  McRun mc = timed("Monte Carlo robustness check",
-                   [&] { return run_monte_carlo_run(mc_design, study, settings, dir / "mc"); });
+  McRun mc = timed("Monte Carlo robustness check", "samples", [&](const ProgressFn& progress) {
+    settings.report = progress;
+    return run_monte_carlo_run(mc_design, study, settings, dir / "mc");
+  });
   job.mc_text = std::move(mc.text);
   job.mc = std::move(mc.summary);
   // The verdict: the 2DOF optimum, the 6DOF check of the same design and the Monte Carlo's

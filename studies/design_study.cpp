@@ -26,7 +26,7 @@ std::string pad(std::string s, std::size_t width) {
 
 }  // namespace
 
-DeriveStudy compute_derive_study(const Config& c, int ni, int nm) {
+DeriveStudy compute_derive_study(const Config& c, int ni, int nm, const ProgressFn& progress) {
   const DesignProblem problem(c);
   DeriveStudy s;
   s.design = c.name;
@@ -35,7 +35,7 @@ DeriveStudy compute_derive_study(const Config& c, int ni, int nm) {
   s.constant_thrust = c.motor.is_constant_thrust();
   s.motor_name = c.motor.name();
   s.burn_time = c.motor.burn_time();
-  s.map = derive_requirements(problem, ni, nm);
+  s.map = derive_requirements(problem, ni, nm, true, progress);
   for (const MassInterval& iv : s.map.intervals) {
     s.impulses.push_back({iv.impulse, iv.thrust, iv.burn_time, iv.propellant_mass, iv});
   }
@@ -159,9 +159,12 @@ std::string derive_gnuplot_script(const DeriveStudy& s, const std::vector<MapMar
 }
 
 std::string run_derive_study(const Config& c, int ni, int nm, const std::filesystem::path& dir,
-                             const std::vector<MapMark>& marks) {
+                             const std::vector<MapMark>& marks, const ProgressFn& progress) {
   make_output_dir(dir);
-  const DeriveStudy s = compute_derive_study(c, ni, nm);
+  std::optional<ProgressLine> own;
+  if (!progress) own.emplace("caliber derive", "points", 0);
+  const DeriveStudy s = compute_derive_study(c, ni, nm, progress ? progress : own->fn());
+  if (own) own->finish();
   write_text_file(dir / "requirement_map.csv", requirement_map_csv(s));
   write_text_file(dir / "mass_intervals.csv", mass_intervals_csv(s));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));

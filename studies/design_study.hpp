@@ -42,7 +42,8 @@ struct DeriveStudy {
 /// Flies the map. The motor of each impulse is the one the design problem builds (constant
 /// thrust keeps its burn time, a curve with scaling thrust keeps its burn time, with scaling
 /// time its thrust), so the printed thrust is the thrust that was flown.
-DeriveStudy compute_derive_study(const Config& config, int impulse_points, int mass_points);
+DeriveStudy compute_derive_study(const Config& config, int impulse_points, int mass_points,
+                                 const ProgressFn& progress = {});
 std::string format_derive_text(const DeriveStudy& study);
 /// requirement_map.csv: impulse x empty mass blocks (a blank line between impulses), with the
 /// margins over the ascent, the fin-size window and the margins with the fins re-sized.
@@ -61,9 +62,11 @@ std::string derive_gnuplot_script(const DeriveStudy& study, const std::vector<Ma
 
 /// Computes the map, writes requirement_map.csv, mass_intervals.csv, the resolved
 /// configuration and the plot (with the marks) to `dir`, and returns the printed text.
+/// Progress goes to `progress`, or with none to a line of its own on a terminal.
 std::string run_derive_study(const Config& config, int impulse_points, int mass_points,
                              const std::filesystem::path& dir,
-                             const std::vector<MapMark>& marks = {});
+                             const std::vector<MapMark>& marks = {},
+                             const ProgressFn& progress = {});
 
 /// One design of the max-probability comparison: its variables and its probabilities in the loop
 /// (the common 2DOF samples) and in the fresh Monte Carlo (another seed, the 6DOF).

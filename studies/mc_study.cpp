@@ -1,7 +1,5 @@
 #include "studies/mc_study.hpp"
 
-#include <unistd.h>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -336,11 +334,16 @@ FlownSamples fly_samples(
       stream->flush();
     }
   }
-  const bool show = settings.progress && writer && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
-  auto last = t0;
   long finished = 0;
   const long total = static_cast<long>(indices.size());
+  // Progress from the first rank only (the others' samples are not counted there).
+  std::optional<ProgressLine> own;
+  ProgressFn report = writer ? settings.report : ProgressFn{};
+  if (writer && !report) {
+    own.emplace("caliber mc", "samples", total, ProgressLine::terminal(settings.progress));
+    report = own->fn();
+  }
   // Rows go to samples.csv as samples finish; nothing of a sample stays in memory (the
   // statistics are computed from the file), except on the ranks of an MPI run, whose samples
   // are gathered to the first.
@@ -352,17 +355,10 @@ FlownSamples fly_samples(
       if (finished % 256 == 0) stream->flush();
     }
     if (gather) mine.push_back(s);
-    const auto now = std::chrono::steady_clock::now();
-    if (show && (std::chrono::duration<double>(now - last).count() > 0.25 || finished == total)) {
-      last = now;
-      const double el = std::chrono::duration<double>(now - t0).count();
-      const double rate = static_cast<double>(finished) / std::max(el, 1e-9);
-      std::fprintf(stderr, "\rcaliber mc: %ld/%ld samples, %.0f/s, ETA %.0f s   ", finished, total,
-                   rate, static_cast<double>(total - finished) / std::max(rate, 1e-9));
-      if (finished == total) std::fprintf(stderr, "\n");
-    }
+    if (report) report(finished, total);
   };
   runner.run_each(indices, settings.threads, on_done);
+  if (own) own->finish();
   out.flown = indices.size();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (gather) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/core/progress.hpp"
 #include "lib/io/config.hpp"
 #include "sim/landing.hpp"
 #include "sim/monte_carlo.hpp"
@@ -145,7 +146,10 @@ struct McRunSettings {
   std::optional<FlightModel> model;
   int threads = 0;  ///< 0: all cores
   bool resume = false;
-  bool progress = true;     ///< only shown when stderr is a terminal
+  bool progress = true;  ///< only shown when stderr is a terminal
+  /// Where the samples' progress goes (e.g. the design job's stage line); none: a line of the
+  /// run's own, "caliber mc: done/total samples ...", when `progress` is set.
+  ProgressFn report;
   int rank = 0, ranks = 1;  ///< MPI split of the sample indices
 };
 

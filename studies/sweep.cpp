@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "lib/core/errors.hpp"
+#include "lib/core/progress.hpp"
 #include "lib/io/csv.hpp"
 #include "sim/flight2d.hpp"
 #include "studies/output.hpp"
@@ -51,6 +52,7 @@ SweepResult run_sweep(const ConfigSource& source, const std::vector<Override>& o
   SweepResult sweep;
   sweep.path = spec.path;
   sweep.unit = a.unit;
+  ProgressLine progress("caliber sweep", "flights", spec.steps);
   for (int i = 0; i < spec.steps; ++i) {
     SweepPoint point;
     point.value = a.value + (b.value - a.value) * i / (spec.steps - 1);
@@ -63,7 +65,9 @@ SweepResult run_sweep(const ConfigSource& source, const std::vector<Override>& o
       point.error = e.what();
     }
     sweep.points.push_back(point);
+    progress.advance();
   }
+  progress.finish();
   return sweep;
 }
 

@@ -30,6 +30,7 @@ add_executable(caliber_tests
   test_ork.cpp
   test_ork_import.cpp
   test_outputs.cpp
+  test_progress.cpp
   test_real_flights.cpp
   test_report.cpp
   test_report_html.cpp
@@ -42,7 +43,7 @@ add_executable(caliber_tests
   test_units.cpp
   test_weather_config.cpp)
 target_link_libraries(caliber_tests PRIVATE caliber_studies Catch2::Catch2 pugixml::pugixml
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # Test data live in the repository: examples/motors holds real RASP curves (ThrustCurve.org
 # data as shipped in OpenRocket's database) and one malformed file.
 target_compile_definitions(caliber_tests PRIVATE CALIBER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
