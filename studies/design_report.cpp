@@ -23,6 +23,7 @@
 #include "studies/mc_study.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
+#include "studies/report_plots.hpp"
 
 namespace caliber {
 namespace {
@@ -489,6 +490,12 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
     report.image("flight/flight.png",
                  "6DOF trajectory (apogee band dotted), static margin (band dashed), angles of "
                  "attack and Mach over the flight");
+    if (!job.trajectory_6dof.empty()) {
+      report.svg(trajectory_svg(job.trajectory_6dof), "trajectory.svg",
+                 "6DOF trajectory of the ascent: altitude over downrange and the ground track "
+                 "(cross-range over downrange, same scale on both axes), the launch point and the "
+                 "apogee marked");
+    }
   }
   report.heading("Static margin and fin sizing");
   report.image("fins/margin_alpha_mach.png",
@@ -507,6 +514,15 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
     report.table(mc_statistics_table(job.mc));
   }
   report.image("mc/dispersion.png", "apogee positions with 1, 2 and 3 sigma ellipses");
+  if (job.mc.landing) {
+    const std::optional<double> radius = job.design.requirements.landing_radius;
+    report.svg(landing_svg(job.mc.landing_points, *job.mc.landing, radius), "landing.svg",
+               "Monte Carlo landing points with the 1, 2 and 3 sigma ellipses of their fitted "
+               "normal distribution (39.3, 86.5 and 98.9 % of it), the launch site and the mean "
+               "landing point" +
+                   (radius ? std::string(", and the required landing radius about the site")
+                           : std::string()));
+  }
   for (int k = 0; k < kMcOutputCount; ++k) {
     const McOutputInfo& o = mc_outputs()[k];
     const Histogram& h = job.mc.histograms[static_cast<std::size_t>(k)];
@@ -599,6 +615,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   job.flight_error = flights.error;
   job.flight_2dof = flights.two.result;
   job.flight_6dof = flights.six.result;
+  job.trajectory_6dof = flights.six.trajectory;
   if (flights.error.empty())
     std::tie(job.liftoff_mach, job.burnout_mach) = liftoff_burnout_mach(flights.six);
   job.fins_text = timed("fin-sizing study", "", [&](const ProgressFn&) {

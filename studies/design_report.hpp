@@ -33,6 +33,7 @@ struct DesignJob {
   std::string flight_error;  ///< why the 6DOF or 2DOF flight of the design failed (else empty)
   FlightResult flight_2dof;
   Flight6DResult flight_6dof;
+  std::vector<Trajectory6DSample> trajectory_6dof;     ///< the 6DOF ascent, for the report's plots
   std::vector<std::pair<std::string, double>> stages;  ///< name, [s]
   DesignEvaluation evaluation;                         ///< the design variables and the 2DOF flight
   std::vector<std::string> free_names;                 ///< the optimizer's free variables

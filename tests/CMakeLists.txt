@@ -34,6 +34,7 @@ add_executable(caliber_tests
   test_real_flights.cpp
   test_report.cpp
   test_report_html.cpp
+  test_report_plots.cpp
   test_rocket_config.cpp
   test_requirements.cpp
   test_robust_design.cpp

@@ -233,7 +233,12 @@ TEST_CASE("Every image of report.html decodes and nothing outside it is referenc
     }
   }
   CHECK(images == count(html, "<img"));
-  CHECK(svgs == 1);  // the profile drawing
+  CHECK(svgs == 2);  // the profile drawing, the trajectory with its ground track
+  CHECK_THAT(html, Catch::Contains("alt=\"6DOF trajectory of the ascent: altitude over downrange "
+                                   "and the ground track"));
+  CHECK_THAT(read_text(run.dir / "trajectory.svg"), Catch::Contains("ground track of the ascent") &&
+                                                        Catch::Contains(">apogee ") &&
+                                                        Catch::Contains("launch point"));
   const std::string profile = read_text(run.dir / "profile.svg");
   CHECK_THAT(profile, Catch::Contains("CG lift-off") && Catch::Contains("CG burnout") &&
                           Catch::Contains("CP lift-off") && Catch::Contains("CP burnout"));
@@ -383,4 +388,33 @@ TEST_CASE("report.html renders in Chromium at 1000 and 1400 px without sideways 
     const long png_width = (byte(16) << 24) | (byte(17) << 16) | (byte(18) << 8) | byte(19);
     CHECK(png_width == width);
   }
+}
+
+TEST_CASE("report.html has the landing map when the Monte Carlo flew to landing", "[report]") {
+  // The report of a job whose Monte Carlo landed (as one with recovery flown to landing does):
+  // the landing points, their ellipses and the required radius as an SVG plot; without a
+  // landing, no such plot.
+  DesignJob job;
+  job.name = "landing map";
+  job.design = ConfigSource::example().load();
+  job.design.requirements.landing_radius = 800.0;
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 40; ++i)
+    points.emplace_back(400 + 60 * std::cos(i), -50 + 30 * std::sin(2 * i));
+  job.mc.samples = 40;
+  job.mc.landing_points = points;
+  job.mc.landing = landing_dispersion(points);
+  const fs::path dir = scratch_dir("report_landing");
+  write_design_report(job, dir);
+  const std::string html = read_text(dir / "report.html");
+  CHECK_THAT(html, Catch::Contains("alt=\"Monte Carlo landing points with the 1, 2 and 3 sigma "
+                                   "ellipses") &&
+                       Catch::Contains("and the required landing radius about the site\""));
+  CHECK_THAT(read_text(dir / "landing.svg"),
+             Catch::Contains("required landing radius 800 m") && Catch::Contains("3 sigma"));
+  job.mc.landing.reset();
+  const fs::path none = scratch_dir("report_no_landing");
+  write_design_report(job, none);
+  CHECK(read_text(none / "report.html").find("landing points") == std::string::npos);
+  CHECK_FALSE(fs::exists(none / "landing.svg"));
 }
