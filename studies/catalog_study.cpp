@@ -201,31 +201,41 @@ CatalogStudy compute_catalog_study(const Config& design, int threads, const Prog
   // whose results land in fixed slots, so the ranking is the same for any thread count.
   const int n = static_cast<int>(s.ranked.size());
   const int top = std::min(k.top, n);
-  // Steps: every candidate's 2DOF optimization, then the best ones' 6DOF loop.
-  const long steps = n + top;
-  std::atomic<long> done{0};
-  auto step = [&] {
-    const long at = ++done;
-    if (progress) progress(at, steps);
-  };
+  // The energy bound first (microseconds each): a motor that cannot reach the band is not
+  // worth an optimization, and not counted as a step of the progress (its ETA would be off).
   const double lowest = design.requirements.apogee - design.requirements.apogee_tolerance;
-#pragma omp parallel for schedule(dynamic) \
-    num_threads(threads > 0 ? threads : omp_get_max_threads())
-  for (int i = 0; i < n; ++i) {
-    CatalogCandidate& c = s.ranked[static_cast<std::size_t>(i)];
+  long reachable = 0;
+  for (CatalogCandidate& c : s.ranked) {
     const double bound = apogee_bound(design, c.motor);
     if (bound < lowest) {
-      // Not worth an optimization: no design of the search reaches the band with it.
       c.unreachable = "cannot reach the apogee band: at most " + f("%.0f", bound) +
                       " m without drag (energy bound at the lightest empty mass)";
       c.violation = (lowest - bound) / design.requirements.apogee_tolerance;
       c.failed = 1;
     } else {
-      optimize_candidate(design, c, false);
+      ++reachable;
     }
+  }
+  // Steps: the 2DOF optimization of every motor that can reach the band, then the best ones'
+  // 6DOF loop (as many as there are such motors among the best, known after the ranking).
+  long steps = reachable + std::min<long>(top, reachable);
+  std::atomic<long> done{0};
+  auto step = [&] {
+    const long at = ++done;
+    if (progress) progress(at, steps);
+  };
+#pragma omp parallel for schedule(dynamic) \
+    num_threads(threads > 0 ? threads : omp_get_max_threads())
+  for (int i = 0; i < n; ++i) {
+    CatalogCandidate& c = s.ranked[static_cast<std::size_t>(i)];
+    if (!c.unreachable.empty()) continue;
+    optimize_candidate(design, c, false);
     step();
   }
   std::sort(s.ranked.begin(), s.ranked.end(), better);
+  steps =
+      reachable + std::count_if(s.ranked.begin(), s.ranked.begin() + top,
+                                [](const CatalogCandidate& c) { return c.unreachable.empty(); });
 
   // The best ones again with the 6DOF verification loop (the 2DOF target and band corrected by
   // the 6DOF's misses) and the verdict of both, then ranked among themselves on it.
@@ -233,7 +243,8 @@ CatalogStudy compute_catalog_study(const Config& design, int threads, const Prog
     num_threads(threads > 0 ? threads : omp_get_max_threads())
   for (int i = 0; i < top; ++i) {
     CatalogCandidate& c = s.ranked[static_cast<std::size_t>(i)];
-    if (c.error.empty() && c.unreachable.empty()) optimize_candidate(design, c, true);
+    if (!c.unreachable.empty()) continue;
+    if (c.error.empty()) optimize_candidate(design, c, true);
     step();
   }
   std::sort(s.ranked.begin(), s.ranked.begin() + top, better);
