@@ -8,6 +8,7 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,21 @@ TEST_CASE("The line rewrites itself in place and ends with the time taken", "[pr
   const std::size_t last = out.rfind('\r');
   const std::size_t before = out.rfind('\r', last - 1);
   CHECK(out.size() - 1 - last >= last - before);
+}
+
+TEST_CASE("A line left by an error ends without saying done", "[progress]") {
+  std::string out;
+  double t = 0.0;
+  try {
+    ProgressLine line("caliber derive", "points", 10, captured(out, &t));
+    t = 1.0;
+    line.advance(5);
+    throw std::runtime_error("a flight failed");
+  } catch (const std::runtime_error&) {
+  }
+  CHECK(shown(out) == "caliber derive: 5/10 points (50 %) ETA 00:01");
+  CHECK(out.back() == '\n');
+  CHECK(out.find("done in") == std::string::npos);
 }
 
 TEST_CASE("The line updates at most five times a second", "[progress]") {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 namespace caliber {
 
@@ -64,7 +65,16 @@ ProgressLine::ProgressLine(std::string label, std::string unit, long total, Opti
   put(progress_line(label_, unit_, 0, total, 0.0));
 }
 
-ProgressLine::~ProgressLine() { finish(); }
+ProgressLine::~ProgressLine() {
+  if (std::uncaught_exceptions() > exceptions_) {
+    // Left by an error: no "done"; the line ends so that the error's message starts afresh.
+    std::lock_guard<std::mutex> lock(write_mutex_);
+    if (options_.enabled && !finished_) options_.write("\n");
+    finished_ = true;
+    return;
+  }
+  finish();
+}
 
 void ProgressLine::advance(long n) {
   done_.fetch_add(n);

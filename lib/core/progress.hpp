@@ -7,6 +7,7 @@
 // The computations that take long do not depend on it: they take a ProgressFn (done, total)
 // and know nothing of terminals; the commands make the line and pass its fn().
 #include <atomic>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -55,7 +56,7 @@ class ProgressLine {
   /// A ProgressFn feeding update(); valid while this line lives.
   ProgressFn fn();
   /// Ends the line: "label: [done/total unit] done in x.x s" and a newline. Idempotent; the
-  /// destructor calls it.
+  /// destructor calls it, or, when an exception leaves the scope, ends the line without "done".
   void finish();
 
   long done() const { return done_.load(); }
@@ -75,6 +76,7 @@ class ProgressLine {
   std::size_t shown_ = 0;  // length of the text on the line now (to blank a longer old one)
   long writes_ = 0;
   bool finished_ = false;
+  int exceptions_ = std::uncaught_exceptions();  // at construction: an error leaves it when more
 };
 
 }  // namespace caliber
