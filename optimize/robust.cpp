@@ -24,7 +24,7 @@ ProbabilityEstimate estimate_probability(const SampleMargins& margins, const Mar
   const long n = static_cast<long>(samples);
   // Per sample: its surrogate and which requirements it meets (nr + 1 flags, the last "all"),
   // summed afterwards in index order: the sum does not depend on how the loop was split.
-  std::vector<double> smooth(samples, 0.0);
+  std::vector<double> smooth(samples, 0.0), smooth_of(samples * nr, 0.0);
   std::vector<unsigned char> met(samples * (nr + 1), 0);
   std::vector<unsigned char> failed(samples, 0);
   std::exception_ptr error;
@@ -48,7 +48,13 @@ ProbabilityEstimate estimate_probability(const SampleMargins& margins, const Mar
         continue;
       }
       double s = 1.0;
-      for (std::size_t j = 0; j < nm; ++j) s *= smooth_indicator(m[j], width);
+      double* own = smooth_of.data() + i * nr;
+      for (std::size_t r = 0; r < nr; ++r) own[r] = 1.0;
+      for (std::size_t j = 0; j < nm; ++j) {
+        const double l = smooth_indicator(m[j], width);
+        s *= l;
+        own[layout.owner[j]] *= l;
+      }
       smooth[i] = s;
       bool all = true;
       for (std::size_t r = 0; r < nr; ++r) {
@@ -67,14 +73,17 @@ ProbabilityEstimate estimate_probability(const SampleMargins& margins, const Mar
   e.samples = n;
   e.width = width;
   e.met.assign(nr, 0);
+  e.smooth_of.assign(nr, 0.0);
   double sum = 0.0;
   for (std::size_t i = 0; i < samples; ++i) {
     sum += smooth[i];
+    for (std::size_t r = 0; r < nr; ++r) e.smooth_of[r] += smooth_of[i * nr + r];
     for (std::size_t r = 0; r < nr; ++r) e.met[r] += met[i * (nr + 1) + r];
     e.met_all += met[i * (nr + 1) + nr];
     e.failed += failed[i];
   }
   e.smooth = n > 0 ? sum / static_cast<double>(n) : NAN;
+  for (double& v : e.smooth_of) v = n > 0 ? v / static_cast<double>(n) : NAN;
   return e;
 }
 
@@ -235,6 +244,157 @@ ProbabilitySearchResult maximize_probability(const SmoothProbability& p, std::si
 
 namespace {
 
+struct ChanceContext {
+  const SearchObjective* f = nullptr;
+  const SmoothProbabilities* p = nullptr;
+  const std::vector<ChanceConstraint>* chance = nullptr;
+  const NominalConstraints* c = nullptr;
+  std::size_t nominal = 0;
+  double width = 0.0;
+  int evaluations = 0;
+  // The probabilities of the last point: COBYLA asks for the constraints at the point whose
+  // objective it has just asked for, and each evaluation flies every sample.
+  std::vector<double> last_z, last_p;
+  double last_width = NAN;
+  // The best point of the stage that meets every constraint exactly: COBYLA may end a hair
+  // outside one (its constraints hold to first order in the trust region), and a design a
+  // hair below the structure's mass has no mass model at all.
+  std::vector<double> best_z;
+  double best_f = INFINITY;
+  nlopt_opt opt = nullptr;
+  std::exception_ptr error;
+
+  const std::vector<double>& probabilities(const std::vector<double>& z) {
+    if (z != last_z || width != last_width) {
+      ++evaluations;
+      last_p = (*p)(z, width);
+      last_z = z;
+      last_width = width;
+    }
+    return last_p;
+  }
+};
+
+double chance_objective(unsigned n, const double* x, double*, void* data) {
+  auto* ctx = static_cast<ChanceContext*>(data);
+  try {
+    return (*ctx->f)(std::vector<double>(x, x + n));
+  } catch (...) {
+    if (!ctx->error) ctx->error = std::current_exception();
+    nlopt_force_stop(ctx->opt);
+    return 0.0;
+  }
+}
+
+void chance_constraints(unsigned, double* result, unsigned n, const double* x, double*,
+                        void* data) {
+  auto* ctx = static_cast<ChanceContext*>(data);
+  try {
+    const std::vector<double> z(x, x + n);
+    const std::vector<double>& pr = ctx->probabilities(z);
+    const std::vector<ChanceConstraint>& k = *ctx->chance;
+    for (std::size_t j = 0; j < k.size(); ++j) result[j] = k[j].level - pr[k[j].index];
+    if (ctx->nominal > 0) (*ctx->c)(z, result + k.size());
+    const std::size_t m = k.size() + ctx->nominal;
+    if (std::all_of(result, result + m, [](double g) { return g <= 0.0; })) {
+      const double fz = (*ctx->f)(z);
+      if (fz < ctx->best_f) {
+        ctx->best_f = fz;
+        ctx->best_z = z;
+      }
+    }
+  } catch (...) {
+    if (!ctx->error) ctx->error = std::current_exception();
+    nlopt_force_stop(ctx->opt);
+  }
+}
+
+}  // namespace
+
+ChanceSearchResult minimize_with_chance_constraints(const SearchObjective& objective,
+                                                    const SmoothProbabilities& p,
+                                                    const std::vector<ChanceConstraint>& chance,
+                                                    std::size_t constraints,
+                                                    const NominalConstraints& c,
+                                                    const std::vector<double>& start,
+                                                    const ProbabilitySearchOptions& options) {
+  ChanceSearchResult out;
+  out.z = start;
+  out.solver = "NLopt COBYLA, " + std::to_string(options.widths.size()) + " surrogate widths";
+  ChanceContext ctx;
+  ctx.f = &objective;
+  ctx.p = &p;
+  ctx.chance = &chance;
+  ctx.c = &c;
+  ctx.nominal = constraints;
+  const unsigned n = static_cast<unsigned>(start.size());
+  const std::size_t m = chance.size() + constraints;
+  const auto feasible_at = [&](const std::vector<double>& z) {
+    std::vector<double> g(m);
+    chance_constraints(0, g.data(), n, z.data(), nullptr, &ctx);
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    return std::all_of(g.begin(), g.end(), [](double x) { return x <= 0.0; });
+  };
+  double step = 0.1;
+  for (std::size_t stage = 0; stage < options.widths.size() && n > 0; ++stage) {
+    ctx.width = options.widths[stage];
+    ctx.opt = nlopt_create(NLOPT_LN_COBYLA, n);
+    const std::vector<double> lo(n, 0.0), hi(n, 1.0), steps(n, step);
+    nlopt_set_lower_bounds(ctx.opt, lo.data());
+    nlopt_set_upper_bounds(ctx.opt, hi.data());
+    nlopt_set_min_objective(ctx.opt, chance_objective, &ctx);
+    const std::vector<double> tol(m, 1e-8);
+    nlopt_add_inequality_mconstraint(ctx.opt, static_cast<unsigned>(m), chance_constraints, &ctx,
+                                     tol.data());
+    nlopt_set_initial_step(ctx.opt, steps.data());
+    // As run_stage: 1e-4 of each variable's range, below what the samples resolve.
+    nlopt_set_xtol_abs1(ctx.opt, 1e-4);
+    nlopt_set_ftol_abs(ctx.opt, options.ftol);
+    nlopt_set_maxeval(ctx.opt, options.max_evaluations);
+    std::vector<double> z = out.z;
+    double fz = 0.0;
+    ctx.best_z.clear();
+    ctx.best_f = INFINITY;
+    const nlopt_result r = nlopt_optimize(ctx.opt, z.data(), &fz);
+    nlopt_destroy(ctx.opt);
+    ctx.opt = nullptr;
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    // Where the stage ended, unless it ended outside a constraint and met them all elsewhere.
+    std::vector<double> g(m);
+    chance_constraints(0, g.data(), n, z.data(), nullptr, &ctx);
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    const bool met = std::all_of(g.begin(), g.end(), [](double x) { return x <= 0.0; });
+    out.z = z;
+    if (!met && !ctx.best_z.empty()) {
+      // Repair: the point nearest the stage's end on the segment to the best point that met
+      // every constraint, by bisection on "every constraint met" (8 halvings: 1/256 of it).
+      const std::vector<double> good = ctx.best_z;
+      double bad_t = 0.0, good_t = 1.0;
+      for (int k = 0; k < 8; ++k) {
+        const double t = 0.5 * (bad_t + good_t);
+        std::vector<double> zt(n);
+        for (unsigned q = 0; q < n; ++q) zt[q] = z[q] + t * (good[q] - z[q]);
+        (feasible_at(zt) ? good_t : bad_t) = t;
+      }
+      for (unsigned q = 0; q < n; ++q) out.z[q] = z[q] + good_t * (good[q] - z[q]);
+      if (good_t == 1.0) out.z = good;
+    }
+    out.status = status_text(r);
+    step = std::max(0.5 * step, 0.01);
+  }
+  if (!options.widths.empty()) {
+    ctx.width = options.widths.back();
+    out.feasible = feasible_at(out.z);
+    out.smooth = ctx.probabilities(out.z);
+  }
+  out.objective = objective(out.z);
+  out.evaluations = ctx.evaluations;
+  if (n == 0) out.status = "no free variable";
+  return out;
+}
+
+namespace {
+
 using Kind = Requirement::Kind;
 
 // Requirements the Monte Carlo samples grade (McRequirements): the others stay nominal.
@@ -243,37 +403,70 @@ bool graded_by_samples(const Requirement& q) {
          q.kind == Kind::min_rail_exit_speed;
 }
 
-MonteCarloConfig in_loop_study(const Config& c) {
+MonteCarloConfig in_loop_study(const Config& c, FlightModel model, int samples) {
+  const bool chance = c.optimization.min_probability.any();
+  const std::string what =
+      chance ? "optimization.min_probability" : "optimization.objective max-probability";
   const std::string need =
-      "optimization.objective max-probability needs a monte_carlo section with parameters "
-      "(the uncertainty model whose probability it maximises)";
+      what + " needs a monte_carlo section with parameters (the uncertainty model whose " +
+      (chance ? "probabilities it bounds)" : "probability it maximises)");
   if (!c.monte_carlo) throw InputError(c.source + ": " + need + "; the design has none");
   if (c.monte_carlo->parameters.empty() && !c.monte_carlo->aero_error) {
     throw InputError(c.source + ": " + need + "; its monte_carlo section varies nothing");
   }
   if (!c.monte_carlo->nominal.empty()) {
-    throw InputError(c.source +
-                     ": optimization.objective max-probability: the monte_carlo section's "
-                     "nominal changes (monte_carlo.nominal) would make the samples fly "
-                     "another design than the one optimized; remove them");
+    throw InputError(c.source + ": " + what +
+                     ": the monte_carlo section's nominal changes (monte_carlo.nominal) would "
+                     "make the samples fly another design than the one optimized; remove them");
   }
   MonteCarloConfig s = *c.monte_carlo;
-  s.model = FlightModel::point_mass_2dof;
-  s.samples = c.optimization.samples;
+  s.model = model;
+  s.samples = samples > 0 ? samples : c.optimization.samples;
   return s;
+}
+
+// The chance constraints of optimization.min_probability on McRequirements' order (apogee,
+// static margin, rail-exit speed when required), `all` last.
+std::vector<ChanceConstraint> chance_constraints_of(const ProbabilityLevels& l,
+                                                    const McRequirements& g) {
+  std::vector<ChanceConstraint> out;
+  if (l.apogee) out.push_back({0, *l.apogee});
+  if (l.static_margin) out.push_back({1, *l.static_margin});
+  if (l.rail_exit_speed && g.size() > 2) out.push_back({2, *l.rail_exit_speed});
+  if (l.all) out.push_back({g.size(), *l.all});
+  return out;
+}
+
+// The McRequirements requirement a sample-graded design requirement is.
+std::size_t graded_index(const Requirement& q) {
+  if (q.kind == Kind::apogee) return 0;
+  if (q.kind == Kind::min_rail_exit_speed) return 2;
+  return 1;  // the static margin's two edges
 }
 
 }  // namespace
 
-ProbabilityProblem::ProbabilityProblem(const Config& config)
-    : problem_(config), graded_(config.requirements), study_(in_loop_study(config)) {
+ProbabilityProblem::ProbabilityProblem(const Config& config, FlightModel model, int samples)
+    : problem_(config),
+      graded_(config.requirements),
+      study_(in_loop_study(config, model, samples)) {
   layout_.requirements = graded_.size();
   for (std::size_t k = 0; k < graded_.margin_count(); ++k)
     layout_.owner.push_back(graded_.owner(k));
+  chance_ = chance_constraints_of(config.optimization.min_probability, graded_);
+  // With chance constraints, a graded requirement without a level (and not covered by `all`)
+  // is still asked for: at the nominal point, as in the nominal problem.
+  std::vector<bool> bounded(graded_.size(),
+                            chance_.empty() || config.optimization.min_probability.all);
+  for (const ChanceConstraint& k : chance_) {
+    if (k.index < bounded.size()) bounded[k.index] = true;
+  }
   const std::vector<Requirement>& q = problem_.requirements();
   for (std::size_t i = 0; i < q.size(); ++i) {
-    if (!graded_by_samples(q[i])) nominal_rows_.push_back(i);
+    if (!graded_by_samples(q[i]) || !bounded[graded_index(q[i])]) nominal_rows_.push_back(i);
   }
+  nominal_impulse_ = config.motor.total_impulse();
+  nominal_liftoff_mass_ = config.mass_model().loaded().mass;
   // The sampled paths are checked once, on the nominal design (an error names the path).
   MonteCarloRunner check(config, study_);
 }
@@ -305,11 +498,34 @@ ProbabilityEstimate ProbabilityProblem::estimate(const DesignPoint& p, double wi
   return estimate_probability(margins, layout_, n, width, threads);
 }
 
+double ProbabilityProblem::objective(const DesignPoint& p) const {
+  const std::vector<double> z = problem_.scaled(p);
+  const std::vector<std::string> names = problem_.free_names();
+  double tie = 0.0;
+  for (std::size_t k = 0; k < names.size() && k < z.size(); ++k) {
+    if (names[k] == "fin_size") tie = kFinTieBreak * z[k];
+  }
+  if (problem_.config().optimization.objective == Objective::min_liftoff_mass) {
+    try {
+      return problem_.design_config(p).mass_model().loaded().mass / nominal_liftoff_mass_ + tie;
+    } catch (const InputError&) {
+      // No mass model (the parts heavier than the empty mass): the empty mass and the motor
+      // stand in, as continuous as the model they replace; the constraints reject the point.
+      const Config d = problem_.design_config(p);
+      return (p.empty_mass + d.motor.propellant_mass()) / nominal_liftoff_mass_ + tie;
+    }
+  }
+  return p.impulse / nominal_impulse_ + tie;
+}
+
 void ProbabilityProblem::constraints(const DesignPoint& p, double* c) const {
   try {
     const std::vector<double> rows = problem_.rows(problem_.evaluate(p));
     for (std::size_t j = 0; j < nominal_rows_.size(); ++j) c[j] = rows[nominal_rows_[j]];
   } catch (const SimulationError&) {
+    for (std::size_t j = 0; j < nominal_rows_.size(); ++j) c[j] = 1.0;
+  } catch (const InputError&) {
+    // A mass model that cannot be built (the parts heavier than the empty mass): not a design.
     for (std::size_t j = 0; j < nominal_rows_.size(); ++j) c[j] = 1.0;
   }
 }
@@ -331,6 +547,85 @@ RobustSolution solve_max_probability(const ProbabilityProblem& problem, const De
   out.search = maximize_probability(p, problem.nominal_rows().size(), c, d.scaled(start), options);
   out.point = d.point(out.search.z);
   out.estimate = problem.estimate(out.point, options.widths.back(), threads);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+namespace {
+
+// The chance-constrained search on a problem from `start` over `widths`.
+ChanceSearchResult chance_search(const ProbabilityProblem& problem, const DesignPoint& start,
+                                 const std::vector<double>& widths, int threads) {
+  const DesignProblem& d = problem.design();
+  ProbabilitySearchOptions options;
+  options.widths = widths;
+  // COBYLA's linear models of an objective and several constraints need more points per stage
+  // than the one-function search (60 ended the second rocket's stages at the limit); the objective
+  // is in units of the nominal impulse, 1e-5 of it is below what the samples resolve.
+  options.max_evaluations = 100;
+  options.ftol = 1e-5;
+  const std::size_t nr = problem.layout().requirements;
+  const SmoothProbabilities p = [&, nr](const std::vector<double>& z, double width) {
+    const ProbabilityEstimate e = problem.estimate(d.point(z), width, threads);
+    std::vector<double> out = e.smooth_of;
+    out.resize(nr, 0.0);  // a design that cannot be built: nothing met
+    out.push_back(e.smooth);
+    return out;
+  };
+  const SearchObjective f = [&](const std::vector<double>& z) {
+    return problem.objective(d.point(z));
+  };
+  const NominalConstraints c = [&](const std::vector<double>& z, double* g) {
+    problem.constraints(d.point(z), g);
+  };
+  return minimize_with_chance_constraints(f, p, problem.chance(), problem.nominal_rows().size(), c,
+                                          d.scaled(start), options);
+}
+
+}  // namespace
+
+ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const DesignPoint& start,
+                                        int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ChanceSolution out;
+  out.search = chance_search(problem, start, kChanceWidths, threads);
+  out.point = problem.design().point(out.search.z);
+  out.estimate = problem.estimate(out.point, kChanceWidths.back(), threads);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+Refinement6dof refine_with_6dof(const ProbabilityProblem& six, const DesignPoint& start,
+                                int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Refinement6dof out;
+  // The narrowest stage only: the 2DOF stages already found the region, the 6DOF samples move
+  // the optimum by what the 2DOF misses (weathercocking, angle of attack).
+  const double width = kChanceWidths.back();
+  out.at_start = six.estimate(start, width, threads);
+  if (!six.chance().empty()) {
+    const ChanceSearchResult r = chance_search(six, start, {width}, threads);
+    out.point = six.design().point(r.z);
+    out.evaluations = r.evaluations;
+    out.status = r.status;
+  } else {
+    const DesignProblem& d = six.design();
+    ProbabilitySearchOptions options;
+    options.widths = {width};
+    options.ftol = 0.1 / six.study().samples;
+    const SmoothProbability p = [&](const std::vector<double>& z, double w) {
+      return six.estimate(d.point(z), w, threads).smooth;
+    };
+    const NominalConstraints c = [&](const std::vector<double>& z, double* g) {
+      six.constraints(d.point(z), g);
+    };
+    const ProbabilitySearchResult r =
+        maximize_probability(p, six.nominal_rows().size(), c, d.scaled(start), options);
+    out.point = d.point(r.z);
+    out.evaluations = r.evaluations;
+    out.status = r.status;
+  }
+  out.estimate = six.estimate(out.point, width, threads);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

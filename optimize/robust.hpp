@@ -43,6 +43,9 @@ struct ProbabilityEstimate {
   long met_all = 0;       ///< samples meeting every requirement (the indicator's count)
   std::vector<long> met;  ///< per requirement
   long failed = 0;        ///< samples that could not be evaluated
+  /// Per requirement, the mean of the product of its own margins' logistics (the chance
+  /// constraints' surrogate of P(requirement met)).
+  std::vector<double> smooth_of;
   Probability all() const { return wilson_interval(met_all, samples); }
   Probability of(std::size_t i) const { return wilson_interval(met[i], samples); }
 };
@@ -85,6 +88,46 @@ ProbabilitySearchResult maximize_probability(const SmoothProbability& p, std::si
                                              const std::vector<double>& start,
                                              const ProbabilitySearchOptions& options);
 
+/// Chance constraints on a layout: P(requirement `index`) >= level, with index ==
+/// layout.requirements meaning every requirement together.
+struct ChanceConstraint {
+  std::size_t index = 0;
+  double level = 0.0;
+};
+/// The smoothed probabilities of a point of the unit box at a width: per requirement, then all
+/// together (requirements + 1 values).
+using SmoothProbabilities =
+    std::function<std::vector<double>(const std::vector<double>& z, double width)>;
+using SearchObjective = std::function<double(const std::vector<double>& z)>;
+
+/// The widths of the chance-constrained stages: the widest is narrower than max-probability's,
+/// because there the surrogate is a constraint, and a product of two logistics of width w stays
+/// below logistic(1/w)^2 even at a band's centre (0.93 at w = 0.3: a level of 0.95 would be out
+/// of reach of the first stage for a rocket with no uncertainty at all; 0.99991 at w = 0.1).
+inline const std::vector<double> kChanceWidths{0.1, 0.04, 0.02};
+
+struct ChanceSearchResult {
+  std::vector<double> z;
+  double objective = NAN;
+  std::vector<double> smooth;  ///< at the last width, as SmoothProbabilities
+  bool feasible = false;       ///< the last stage ended with every constraint met (smoothed)
+  int evaluations = 0;         ///< of the smoothed probabilities
+  std::string solver, status;
+};
+
+/// Minimises `objective` over [0, 1]^n subject to smoothed P >= level for each chance
+/// constraint and to the nominal constraints, with NLopt COBYLA, stage by stage over
+/// options.widths (kChanceWidths by default in solve_chance_constrained), each from the last.
+/// The probabilities are evaluated once per point (COBYLA asks for the objective and the
+/// constraints at the same point).
+ChanceSearchResult minimize_with_chance_constraints(const SearchObjective& objective,
+                                                    const SmoothProbabilities& p,
+                                                    const std::vector<ChanceConstraint>& chance,
+                                                    std::size_t constraints,
+                                                    const NominalConstraints& c,
+                                                    const std::vector<double>& start,
+                                                    const ProbabilitySearchOptions& options);
+
 /// The design problem of the max-probability objective: the design variables of DesignProblem
 /// (impulse, empty mass, fin size D within their ranges); each candidate is flown as N 2DOF
 /// samples of the configuration's monte_carlo study (optimization.samples of them, its seed),
@@ -94,8 +137,13 @@ ProbabilitySearchResult maximize_probability(const SmoothProbability& p, std::si
 class ProbabilityProblem {
  public:
   /// Throws InputError when the configuration has no monte_carlo section with parameters, or
-  /// when that section changes the design (monte_carlo.nominal).
-  explicit ProbabilityProblem(const Config& config);
+  /// when that section changes the design (monte_carlo.nominal). The samples are flown with
+  /// `model` (the 2DOF in the loop; the 6DOF for the refinement), `samples` of them (0:
+  /// optimization.samples).
+  /// With chance constraints (optimization.min_probability), a requirement the samples grade
+  /// but that has no level stays a nominal constraint.
+  explicit ProbabilityProblem(const Config& config,
+                              FlightModel model = FlightModel::point_mass_2dof, int samples = 0);
 
   const DesignProblem& design() const { return problem_; }
   const McRequirements& graded() const { return graded_; }
@@ -104,6 +152,12 @@ class ProbabilityProblem {
   const MonteCarloConfig& study() const { return study_; }
   /// Nominal requirements kept as constraints (indices into design().requirements()).
   const std::vector<std::size_t>& nominal_rows() const { return nominal_rows_; }
+  /// optimization.min_probability on graded()'s requirements (index size(): all together).
+  const std::vector<ChanceConstraint>& chance() const { return chance_; }
+  /// The chance-constrained objective at a design: the total impulse over the nominal design's
+  /// (min-impulse) or the lift-off mass over its (min-liftoff-mass), plus the fin-size tie-break
+  /// of the nominal problem (kFinTieBreak).
+  double objective(const DesignPoint& p) const;
 
   /// The configuration the samples of a design fly: design().design_config(p), with a
   /// structure (ballast) that a rounding leaves below zero at its bound (an optimum on the
@@ -121,6 +175,8 @@ class ProbabilityProblem {
   MarginLayout layout_;
   MonteCarloConfig study_;
   std::vector<std::size_t> nominal_rows_;
+  std::vector<ChanceConstraint> chance_;
+  double nominal_impulse_ = 0.0, nominal_liftoff_mass_ = 0.0;
 };
 
 /// The robust design: the search from `start` (the nominal optimum), then the count at the
@@ -134,5 +190,30 @@ struct RobustSolution {
 };
 RobustSolution solve_max_probability(const ProbabilityProblem& problem, const DesignPoint& start,
                                      SolverKind solver, int threads);
+
+/// The chance-constrained design: minimise problem.objective subject to problem.chance() from
+/// `start` (the nominal optimum), then the count at the narrowest width.
+struct ChanceSolution {
+  DesignPoint point;
+  ProbabilityEstimate estimate;  ///< at the design, common samples, narrowest width
+  ChanceSearchResult search;
+  double seconds = 0.0;
+};
+ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const DesignPoint& start,
+                                        int threads);
+
+/// The fidelity ladder's top (optimization.refine: 6dof): from the 2DOF optimum `start`, the
+/// narrowest stage again on `six` (a ProbabilityProblem flying the 6DOF): max-probability or,
+/// with chance constraints, the chance-constrained search, then the 6DOF count there.
+struct Refinement6dof {
+  DesignPoint point;
+  ProbabilityEstimate estimate;  ///< 6DOF common samples at the refined design
+  ProbabilityEstimate at_start;  ///< 6DOF common samples at the 2DOF optimum
+  int evaluations = 0;
+  std::string status;
+  double seconds = 0.0;
+};
+Refinement6dof refine_with_6dof(const ProbabilityProblem& six, const DesignPoint& start,
+                                int threads);
 
 }  // namespace caliber

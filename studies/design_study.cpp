@@ -224,25 +224,100 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
   for (std::size_t i = 0; i < p.graded().size(); ++i)
     r.requirement_names.push_back(p.graded().name(i));
   r.free_names = p.design().free_names();
-  r.solution = solve_max_probability(p, nominal, c.optimization.solver, threads);
-  const double width = r.solution.estimate.width;
+  r.objective = c.optimization.objective;
+  r.levels = p.chance();
+  r.chance = !r.levels.empty();
+  DesignPoint chosen;
+  double width = 0.0;
+  if (r.chance) {
+    r.chance_solution = solve_chance_constrained(p, nominal, threads);
+    chosen = r.chance_solution.point;
+    width = r.chance_solution.estimate.width;
+  } else {
+    r.solution = solve_max_probability(p, nominal, c.optimization.solver, threads);
+    chosen = r.solution.point;
+    width = r.solution.estimate.width;
+  }
+  if (c.optimization.refine == Refinement::six_dof) {
+    const ProbabilityProblem six(c, FlightModel::rigid_body_6dof, c.optimization.refine_samples);
+    r.refine_study = six.study();
+    r.refinement = refine_with_6dof(six, chosen, threads);
+    chosen = r.refinement->point;
+  }
   r.nominal = robust_side(p, nominal, r.fresh_study, width, threads);
-  r.robust = robust_side(p, r.solution.point, r.fresh_study, width, threads);
+  r.robust = robust_side(p, chosen, r.fresh_study, width, threads);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+std::string ChanceVerdict::text() const {
+  const std::string lvl = f("%.1f", 100 * level) + " %";
+  if (!loop_met) {
+    return "MISSED in the loop: " + std::to_string(met) + " of " + std::to_string(samples) +
+           " samples, below " + lvl + " (the levels are out of reach within the bounds)";
+  }
+  if (fresh_missed) return "MISSED by the fresh 6DOF check: its estimate is below " + lvl;
+  if (!fresh_met) {
+    return "not shown: the fresh estimate reaches " + lvl +
+           " but its interval reaches below (more samples, or a level with a margin)";
+  }
+  return "met: the in-loop count and the whole fresh interval reach " + lvl;
+}
+
+std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& r) {
+  std::vector<ChanceVerdict> out;
+  const std::size_t nr = r.requirement_names.size();
+  for (const ChanceConstraint& k : r.levels) {
+    ChanceVerdict v;
+    v.name = k.index < nr ? r.requirement_names[k.index] : "all requirements together";
+    v.level = k.level;
+    const ProbabilityEstimate& e = r.robust.in_loop;
+    v.samples = e.samples;
+    v.met = k.index < nr ? e.met[k.index] : e.met_all;
+    v.fresh = k.index < nr ? r.robust.fresh.probabilities[k.index].probability
+                           : all_together(r.robust.fresh);
+    v.loop_met = static_cast<double>(v.met) >= k.level * static_cast<double>(v.samples);
+    v.fresh_met = v.fresh.low >= k.level;
+    v.fresh_missed = v.fresh.estimate < k.level;
+    out.push_back(v);
+  }
+  return out;
 }
 
 std::string format_robust_text(const RobustComparison& r) {
   std::ostringstream out;
   const RobustSolution& s = r.solution;
-  out << "\nrobust design (objective max-probability): P(every requirement) under the "
-         "monte_carlo section\n  search: "
-      << s.search.solver << " (" << s.search.status << "); " << s.search.evaluations
-      << " candidates x " << r.loop_study.samples << " common 2DOF samples (seed "
-      << r.loop_study.seed << "), " << f("%.1f", s.seconds) << " s\n"
-      << "  the nominal requirements the samples do not grade (max Mach, launch wind, ...) hold "
-         "at the robust design as constraints\n"
-      << "                                          nominal optimum        robust design\n"
+  const std::string name = r.chance ? "chance-constrained design" : "robust design";
+  if (r.chance) {
+    const ChanceSolution& c = r.chance_solution;
+    out << "\nchance-constrained design (objective "
+        << (r.objective == Objective::min_liftoff_mass ? "min-liftoff-mass" : "min-impulse")
+        << " subject to optimization.min_probability under the monte_carlo section)\n  search: "
+        << c.search.solver << " (" << c.search.status
+        << (c.search.feasible ? "" : "; the last stage ended with a level unmet") << "); "
+        << c.search.evaluations << " candidates x " << r.loop_study.samples
+        << " common 2DOF samples (seed " << r.loop_study.seed << "), " << f("%.1f", c.seconds)
+        << " s\n";
+  } else {
+    out << "\nrobust design (objective max-probability): P(every requirement) under the "
+           "monte_carlo section\n  search: "
+        << s.search.solver << " (" << s.search.status << "); " << s.search.evaluations
+        << " candidates x " << r.loop_study.samples << " common 2DOF samples (seed "
+        << r.loop_study.seed << "), " << f("%.1f", s.seconds) << " s\n";
+  }
+  if (r.refinement) {
+    const Refinement6dof& x = *r.refinement;
+    out << "  6DOF refinement (optimization.refine: 6dof): the narrowest stage again from the "
+           "2DOF optimum, "
+        << x.evaluations << " candidates x " << r.refine_study.samples
+        << " common 6DOF samples (seed " << r.refine_study.seed << "; " << x.status << "), "
+        << f("%.1f", x.seconds) << " s; 6DOF in-loop P(all) " << percent(x.at_start.all())
+        << " at the 2DOF optimum, " << percent(x.estimate.all()) << " at the refined design\n";
+  }
+  out << "  the nominal requirements the samples do not grade (max Mach, launch wind, ...) hold "
+         "at the "
+      << name << " as constraints\n"
+      << "                                          nominal optimum        " << name << "\n"
       << "  total impulse [N s]                     " << f("%-23.1f", r.nominal.point.impulse)
       << f("%.1f", r.robust.point.impulse) << "\n"
       << "  empty mass [kg]                         " << f("%-23.3f", r.nominal.point.empty_mass)
@@ -267,16 +342,37 @@ std::string format_robust_text(const RobustComparison& r) {
         [&](const RobustDesignSide& d, std::size_t i) {
           return percent(d.fresh.probabilities[i].probability);
         });
+  if (r.chance) {
+    out << "  chance constraints (in the loop: the count at the narrowest width; fresh: 6DOF, "
+           "95 % Wilson interval)\n";
+    bool all_met = true;
+    for (const ChanceVerdict& v : chance_verdicts(r)) {
+      out << "    " << pad(v.name, 46) << ">= " << f("%.1f", 100 * v.level) << " %: loop " << v.met
+          << "/" << v.samples << " = "
+          << f("%.1f", 100.0 * static_cast<double>(v.met) / static_cast<double>(v.samples))
+          << " %, fresh " << percent(v.fresh) << "\n      " << v.text() << "\n";
+      all_met = all_met && v.loop_met && v.fresh_met;
+    }
+    out << "  chance constraints: "
+        << (all_met ? "every level met in the loop and by the whole fresh interval"
+                    : "NOT every level shown met by every check (above)")
+        << "\n";
+  }
   for (const auto* d : {&r.nominal, &r.robust}) {
     const Probability& fresh = all_together(d->fresh);
-    const std::string which = d == &r.nominal ? "nominal optimum" : "robust design";
+    const std::string which = d == &r.nominal ? "nominal optimum" : name;
     if (d->disagrees) {
       out << "  FIDELITY: the " << which << "'s 2DOF in-loop P(all) "
           << f("%.1f", 100 * d->in_loop.all().estimate)
           << " % lies outside the fresh 6DOF interval [" << f("%.1f", 100 * fresh.low) << ", "
           << f("%.1f", 100 * fresh.high)
           << "] %: the 2DOF misses what the 6DOF flies (weathercocking, angle of attack); "
-             "trust the 6DOF numbers\n";
+             "trust the 6DOF numbers"
+          << (d == &r.robust && !r.refinement
+                  ? "; optimization.refine: 6dof re-runs the narrowest stage on "
+                    "optimization.refine_samples common 6DOF samples from this design"
+                  : "")
+          << "\n";
     } else {
       out << "  fidelity: the " << which
           << "'s 2DOF in-loop P(all) lies within the fresh 6DOF "
@@ -298,7 +394,7 @@ std::string format_robust_text(const RobustComparison& r) {
       out << ")\n";
     }
   }
-  out << "  design.yaml is the robust design; nominal_design.yaml the nominal optimum\n";
+  out << "  design.yaml is the " << name << "; nominal_design.yaml the nominal optimum\n";
   return out.str();
 }
 
@@ -325,27 +421,64 @@ std::string robust_json(const RobustComparison& r) {
                       {"fresh_failed", d.fresh.failed},
                       {"in_loop_outside_fresh_interval", d.disagrees}};
   };
+  JsonObject search{
+      {"solver", r.chance ? r.chance_solution.search.solver : r.solution.search.solver},
+      {"status", r.chance ? r.chance_solution.search.status : r.solution.search.status},
+      {"candidates",
+       r.chance ? r.chance_solution.search.evaluations : r.solution.search.evaluations}};
   JsonObject j{
-      {"objective", "max-probability"},
+      {"objective", r.chance ? (r.objective == Objective::min_liftoff_mass
+                                    ? "min-liftoff-mass with min_probability"
+                                    : "min-impulse with min_probability")
+                             : "max-probability"},
       {"in_loop",
        {{"model", "2dof"}, {"samples", r.loop_study.samples}, {"seed", r.loop_study.seed}}},
       {"fresh",
        {{"model", "6dof"}, {"samples", r.fresh_study.samples}, {"seed", r.fresh_study.seed}}},
-      {"solver", r.solution.search.solver},
-      {"status", r.solution.search.status},
-      {"candidates", r.solution.search.evaluations},
+      {"solver", search["solver"]},
+      {"status", search["status"]},
+      {"candidates", search["candidates"]},
       {"seconds", json_number(r.seconds)},
       {"nominal", side(r.nominal)},
       {"robust", side(r.robust)}};
+  if (r.chance) {
+    JsonObject levels = JsonObject::object();
+    for (const ChanceVerdict& v : chance_verdicts(r)) {
+      levels[v.name] = JsonObject{{"level", json_number(v.level)},
+                                  {"in_loop_met", v.met},
+                                  {"in_loop_samples", v.samples},
+                                  {"fresh", interval(v.fresh)},
+                                  {"met_in_loop", v.loop_met},
+                                  {"met_by_fresh_interval", v.fresh_met},
+                                  {"verdict", v.text()}};
+    }
+    j["chance_constraints"] = std::move(levels);
+  }
+  if (r.refinement) {
+    const Refinement6dof& x = *r.refinement;
+    j["refinement"] = JsonObject{{"model", "6dof"},
+                                 {"samples", r.refine_study.samples},
+                                 {"seed", r.refine_study.seed},
+                                 {"candidates", x.evaluations},
+                                 {"status", x.status},
+                                 {"seconds", json_number(x.seconds)},
+                                 {"at_2dof_optimum", interval(x.at_start.all())},
+                                 {"at_refined_design", interval(x.estimate.all())}};
+  }
   return json_text(j);
 }
 
 OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) {
-  if (c.optimization.objective == Objective::max_probability) {
+  if (c.optimization.objective == Objective::max_probability ||
+      c.optimization.min_probability.any()) {
     // The uncertainty model is checked before any flight (a clear error without one).
     { const ProbabilityProblem check(c); }
     Config nominal = c;
-    nominal.optimization.objective = Objective::min_impulse;
+    // max-probability starts from the min-impulse optimum; chance constraints from the nominal
+    // optimum of their own objective.
+    if (c.optimization.objective == Objective::max_probability)
+      nominal.optimization.objective = Objective::min_impulse;
+    nominal.optimization.min_probability = {};
     OptimizeStudy s = compute_optimize_study(nominal, verify, threads);
     s.robust = compute_robust_comparison(c, s.solution.result.point, threads);
     // Both as their samples flew them (a ballast a rounding below zero at zero), so that the
@@ -409,7 +542,11 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << objectives[static_cast<int>(o.objective)] << ", " << sol.solver
       << "\n  solver status: " << sol.status << "; " << s.solution.evaluations << " 2DOF flights, "
       << f("%.3f", s.solution.seconds) << " s\n";
-  if (s.robust) {
+  if (s.robust && s.robust->chance) {
+    out << "  chance constraints (optimization.min_probability): this is the nominal optimum the "
+           "search starts from; the chance-constrained design, written to design.yaml, is "
+           "compared with it at the end\n";
+  } else if (s.robust) {
     out << "  objective max-probability: this is the nominal optimum (min-impulse) the search "
            "starts from; the robust design, written to design.yaml, is compared with it at the "
            "end\n";

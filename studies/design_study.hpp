@@ -79,9 +79,18 @@ struct RobustDesignSide {
 /// requirement met at the nominal point) and the robust design side by side.
 struct RobustComparison {
   RobustDesignSide nominal, robust;
-  RobustSolution solution;
-  MonteCarloConfig loop_study;   ///< the in-loop study (2DOF, optimization.samples)
-  MonteCarloConfig fresh_study;  ///< the re-check (6DOF, monte_carlo.samples, seed + 1)
+  RobustSolution solution;  ///< max-probability's search
+  /// Chance constraints (optimization.min_probability): their search instead, and the levels.
+  bool chance = false;
+  Objective objective = Objective::max_probability;  ///< chance constraints: what they minimise
+  ChanceSolution chance_solution;
+  std::vector<ChanceConstraint> levels;
+  /// optimization.refine: 6dof: the narrowest stage again on 6DOF samples; the robust side is
+  /// then its design.
+  std::optional<Refinement6dof> refinement;
+  MonteCarloConfig refine_study;  ///< its samples (6DOF, refine_samples, the in-loop seed)
+  MonteCarloConfig loop_study;    ///< the in-loop study (2DOF, optimization.samples)
+  MonteCarloConfig fresh_study;   ///< the re-check (6DOF, monte_carlo.samples, seed + 1)
   std::vector<std::string> requirement_names;  ///< McRequirements order
   std::vector<std::string> free_names;
   double seconds = 0.0;  ///< [s] the search and both re-checks
@@ -92,6 +101,19 @@ struct RobustComparison {
 /// with seed + 1 and its sample count.
 RobustComparison compute_robust_comparison(const Config& config, const DesignPoint& nominal,
                                            int threads);
+/// The verdict of one chance constraint: every check must agree.
+struct ChanceVerdict {
+  std::string name;  ///< the requirement's ("all requirements together")
+  double level = 0.0;
+  long met = 0, samples = 0;  ///< in the loop, the count at the narrowest width
+  Probability fresh;          ///< the fresh 6DOF Monte Carlo
+  bool loop_met = false;      ///< met / samples >= level
+  bool fresh_met = false;     ///< the fresh Wilson interval lies wholly at or above the level
+  bool fresh_missed = false;  ///< the fresh estimate is below the level
+  std::string text() const;
+};
+std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& comparison);
+
 /// The side-by-side table and the fidelity note.
 std::string format_robust_text(const RobustComparison& comparison);
 /// robust.json: both designs' variables and probabilities with their Wilson intervals.

@@ -5,8 +5,10 @@
 // against its nominal optimum in a fresh Monte Carlo with another seed.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -274,4 +276,156 @@ TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
         r.robust.in_loop.all().estimate);
   CHECK(j["nominal"]["fresh"]["all requirements together"]["estimate"].get<double>() ==
         r.nominal.fresh.probabilities[r.requirement_names.size()].probability.estimate);
+}
+
+// --- Chance constraints (optimization.min_probability) -------------------------------------
+
+namespace {
+
+// The toy of the chance constraints: minimise x = 2500 + 1000 z subject to P(a >= lo) >= level
+// (one margin, (a - lo) / 100 m) or P(lo <= a <= hi) >= level (the band's two margins).
+double solve_chance_toy(const Toy& t, bool band, double level) {
+  const MarginLayout one{{0}, 1};
+  const auto margins = [&](double x) -> SampleMargins {
+    if (band) return t.margins(x);
+    return [&t, x](std::size_t i, double* m) {
+      m[0] = (t.apogee(i, x) - t.lo) / 100.0;
+      return true;
+    };
+  };
+  ProbabilitySearchOptions o;
+  o.widths = kChanceWidths;
+  o.max_evaluations = 200;
+  o.ftol = 1e-8;
+  const SmoothProbabilities p = [&](const std::vector<double>& z, double width) {
+    const ProbabilityEstimate e =
+        estimate_probability(margins(Toy::x_of(z[0])), band ? kBand : one, t.z.size(), width, 2);
+    return std::vector<double>{e.smooth_of[0], e.smooth};
+  };
+  const SearchObjective f = [](const std::vector<double>& z) { return z[0]; };
+  const ChanceSearchResult r =
+      minimize_with_chance_constraints(f, p, {{0, level}}, 0, {}, {0.9}, o);
+  CHECK(r.feasible);
+  return Toy::x_of(r.z[0]);
+}
+
+// The second rocket's file with lines added to its optimization section (its last section).
+std::string second_with(const std::string& optimization_lines) {
+  std::ifstream in(kSecond);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str() + optimization_lines;
+}
+
+std::string load_error(const std::string& yaml) {
+  try {
+    load_config_text(yaml, "second_rocket.yaml",
+                     std::string(CALIBER_SOURCE_DIR) + "/tests/data/design");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("chance constraints: the least x with P >= level in closed form", "[robust][chance]") {
+  SECTION("one-sided: P(x + s Z >= lo) >= 0.9") {
+    // Reference: Phi((x - lo)/s) >= 0.9 <=> x >= lo + s Phi^-1(0.9) = 2900 + 128.155 m. With
+    // 200000 common samples the sample's 10 % quantile lies within s sqrt(0.09/N)/phi(1.2816)
+    // = 0.4 m of it; the logistic of width 0.02 x 100 m widens the error's sd by 0.07 %, 0.1 m
+    // of x; 1e-3 relative is 3 m.
+    const Toy t = make_toy(2900, 1e9, false, 100, 200000);
+    const double x = solve_chance_toy(t, false, 0.9);
+    const double best = 2900.0 + 100.0 * 1.2815515655446004;
+    CHECK(std::abs(x - best) / best < 1e-3);
+    CHECK(std::abs(x - best) < 1.0);  // what the sampling allows, tighter than the 1e-3
+  }
+  SECTION("a band: Phi((hi - x)/s) - Phi((lo - x)/s) >= 0.9, the lower root") {
+    // Reference: the least x of the closed form's 0.9 level set, found by bisection on it; the
+    // band 2700 to 3300 m is wide enough (2 Phi(3) - 1 = 0.997 at its centre).
+    const Toy t = make_toy(2700, 3300, false, 100, 200000);
+    double a = 2700.0, b = 3000.0;
+    for (int k = 0; k < 100; ++k) {
+      const double m = 0.5 * (a + b);
+      (t.exact(m) >= 0.9 ? b : a) = m;
+    }
+    const double x = solve_chance_toy(t, true, 0.9);
+    CHECK(std::abs(x - b) / b < 1e-3);
+    // At a 25 % different level the answer moves by 40 m: the test would see it.
+    CHECK(std::abs(x - solve_chance_toy(t, true, 0.675)) > 30.0);
+  }
+}
+
+TEST_CASE("chance constraints: the configuration", "[robust][chance][config]") {
+  const Config c = load_config_text(
+      second_with("  min_probability: {apogee: 0.9, static_margin: 0.95, all: 0.8}\n"),
+      "second_rocket.yaml", std::string(CALIBER_SOURCE_DIR) + "/tests/data/design");
+  CHECK(c.optimization.min_probability.apogee == 0.9);
+  CHECK(c.optimization.min_probability.static_margin == 0.95);
+  CHECK(c.optimization.min_probability.all == 0.8);
+  CHECK(!c.optimization.min_probability.rail_exit_speed);
+  // Levels in (0, 1), named by the file, line and key.
+  CHECK_THAT(load_error(second_with("  min_probability: {apogee: 1.0}\n")),
+             Contains("second_rocket.yaml:") && Contains("optimization.min_probability.apogee") &&
+                 Contains("(0, 1)"));
+  CHECK_THAT(load_error(second_with("  min_probability: {apogee: 0}\n")), Contains("(0, 1)"));
+  // Unknown requirement names.
+  CHECK_THAT(load_error(second_with("  min_probability: {apogee_band: 0.9}\n")),
+             Contains("optimization.min_probability.apogee_band: unknown key") &&
+                 Contains("static_margin"));
+  // A rail-exit level needs a rail-exit requirement.
+  CHECK_THAT(load_error(second_with("  min_probability: {rail_exit_speed: 0.9}\n")),
+             Contains("min_rail_exit_speed"));
+  // Only with an objective that they constrain.
+  std::string other = second_with("  min_probability: {apogee: 0.9}\n");
+  const std::string word = "objective: min-impulse";
+  other.replace(other.find(word), word.size(), "objective: max-probability");
+  CHECK_THAT(load_error(other), Contains("chance constraints go with the objective min-impulse or "
+                                         "min-liftoff-mass"));
+  // An uncertainty model is needed, as for max-probability.
+  CHECK_THROWS_WITH(ProbabilityProblem(c), Contains("optimization.min_probability needs a "
+                                                    "monte_carlo section"));
+}
+
+TEST_CASE("chance constraints: the second rocket's design meets its levels in the loop",
+          "[robust][chance]") {
+  // Minimum impulse subject to P(apogee in the band) >= 30 % and P(margin in the band) >= 80 %
+  // on 400 common samples, from the nominal optimum (P(apogee) 37 %, P(margin) 56 % there).
+  Config c = second_with_study(400);
+  c.optimization.objective = Objective::min_impulse;
+  c.optimization.min_probability.apogee = 0.30;
+  c.optimization.min_probability.static_margin = 0.80;
+  Config nominal_config = c;
+  nominal_config.optimization.min_probability = {};
+  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
+  REQUIRE(nominal.feasible);
+  const ProbabilityProblem p(c);
+  REQUIRE(p.chance().size() == 2);
+  // The graded requirements have levels: only the others stay nominal constraints.
+  for (std::size_t i : p.nominal_rows()) {
+    CHECK(p.design().requirements()[i].kind != Requirement::Kind::apogee);
+    CHECK(p.design().requirements()[i].kind != Requirement::Kind::margin_min);
+  }
+  const ProbabilityEstimate at_nominal = p.estimate(nominal.result.point, 0.02, 2);
+  REQUIRE(at_nominal.met[1] < 0.8 * 400);  // the start misses the margin's level
+  const ChanceSolution s = solve_chance_constrained(p, nominal.result.point, 2);
+  INFO(s.search.status << ", " << s.search.evaluations << " candidates, impulse " << s.point.impulse
+                       << " N s, fin " << s.point.fin_size << " m, mass " << s.point.empty_mass
+                       << ", nominal impulse " << nominal.result.point.impulse << ", apogee "
+                       << s.estimate.met[0] << "/400, margin " << s.estimate.met[1] << "/400");
+  CHECK(s.search.feasible);
+  // The levels in the loop, counted (not smoothed).
+  CHECK(s.estimate.met[0] >= 0.30 * 400);
+  CHECK(s.estimate.met[1] >= 0.80 * 400);
+  // The minimum: some level is active (a design with 3 % more of every probability would have
+  // cost impulse the objective saved), and the nominal constraints hold.
+  CHECK(std::min(s.estimate.met[0] - 0.30 * 400, s.estimate.met[1] - 0.80 * 400) < 12);
+  std::vector<double> g(p.nominal_rows().size());
+  p.constraints(s.point, g.data());
+  for (double v : g) CHECK(v <= 0.0);
+  // Bit-identical with 1 thread.
+  const ChanceSolution s1 = solve_chance_constrained(p, nominal.result.point, 1);
+  CHECK(s1.point.impulse == s.point.impulse);
+  CHECK(s1.point.fin_size == s.point.fin_size);
 }

@@ -368,12 +368,24 @@ struct SimulationConfig {
 
 enum class Objective { min_impulse, min_liftoff_mass, robust, max_probability };
 enum class SolverKind { slsqp, cobyla, multistart, ipopt };
+enum class Refinement { none, six_dof };
 
 /// Bounds of one design variable; frozen variables stay at the design's nominal value.
 struct VariableRange {
   double min = 0.0, max = 0.0;  ///< SI; default from the nominal design
   bool frozen = false;
   bool operator==(const VariableRange&) const = default;
+};
+
+/// Chance constraints (optimization.min_probability): the lowest probability, under the
+/// monte_carlo section's uncertainty, of meeting each requirement (McRequirements' grading;
+/// `all`: every requirement together) that the design must reach. Any level turns the
+/// min-impulse or min-liftoff-mass objective into its chance-constrained form
+/// (optimize/robust.hpp).
+struct ProbabilityLevels {
+  std::optional<double> apogee, static_margin, rail_exit_speed, all;
+  bool any() const { return apogee || static_margin || rail_exit_speed || all; }
+  bool operator==(const ProbabilityLevels&) const = default;
 };
 
 /// The design problem's settings (optimization section). Requirements come from
@@ -389,6 +401,10 @@ struct OptimizationConfig {
   double design_wind = 0.0;
   /// Common Monte Carlo samples of the max-probability objective (optimize/robust.hpp).
   int samples = 2000;
+  ProbabilityLevels min_probability;
+  /// The robust search's last stage again on 6DOF samples (the fidelity ladder's top).
+  Refinement refine = Refinement::none;
+  int refine_samples = 300;  ///< common 6DOF samples of that stage
   bool operator==(const OptimizationConfig&) const = default;
 };
 

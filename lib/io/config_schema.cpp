@@ -73,6 +73,13 @@ const EnumWords<SolverKind> kSolvers{
     {SolverKind::multistart, {"multistart", "SLSQP from several starts"}},
     {SolverKind::ipopt, {"ipopt", "Ipopt with limited-memory BFGS"}},
 };
+const EnumWords<Refinement> kRefinements{
+    {Refinement::none, {"none", "the 2DOF samples' optimum is the robust design"}},
+    {Refinement::six_dof,
+     {"6dof",
+      "from the 2DOF samples' optimum, the narrowest stage again with refine_samples common "
+      "6DOF samples"}},
+};
 const EnumWords<DistributionKind> kDistributions{
     {DistributionKind::normal, {"normal", "mean (default: the design's value), sd or relative_sd"}},
     {DistributionKind::uniform, {"uniform", "min, max"}},
@@ -873,7 +880,32 @@ void describe_range(ConfigVisitor& v, VariableRange& r, Quantity q, std::string_
   v.require(!(r.max <= r.min), "max", "must be greater than min");
 }
 
-void describe_optimization(ConfigVisitor& v, OptimizationConfig& o) {
+void describe_levels(ConfigVisitor& v, ProbabilityLevels& p, const OptimizationConfig& o,
+                     const RequirementsConfig& r) {
+  // A probability level: strictly between 0 and 1 (0 asks nothing, 1 no finite sample proves).
+  const Range level{0.0, 1.0, true, true};
+  v.optional_quantity(
+      {"apogee", "P(apogee within the band) at least", Quantity::dimensionless, "", level},
+      p.apogee);
+  v.optional_quantity({"static_margin", "P(static margin within the band over the ascent) at least",
+                       Quantity::dimensionless, "", level},
+                      p.static_margin);
+  v.optional_quantity(
+      {"rail_exit_speed", "P(rail-exit speed above requirements.min_rail_exit_speed) at least",
+       Quantity::dimensionless, "", level},
+      p.rail_exit_speed);
+  v.optional_quantity(
+      {"all", "P(every requirement together) at least", Quantity::dimensionless, "", level}, p.all);
+  v.require(!p.rail_exit_speed || r.min_rail_exit_speed.has_value(), "rail_exit_speed",
+            "the requirements set no min_rail_exit_speed whose probability it could bound");
+  v.require(!p.any() || o.objective == Objective::min_impulse ||
+                o.objective == Objective::min_liftoff_mass,
+            "apogee",
+            "chance constraints go with the objective min-impulse or min-liftoff-mass (what they "
+            "minimise); max-probability and robust have no place for them");
+}
+
+void describe_optimization(ConfigVisitor& v, OptimizationConfig& o, const RequirementsConfig& r) {
   choice(v, {"objective", "what the optimizer minimises"}, o.objective, kObjectives,
          Objective::min_impulse);
   choice(v, {"solver", "optimization back end"}, o.solver, kSolvers, SolverKind::slsqp);
@@ -901,6 +933,17 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o) {
              "common Monte Carlo samples (2DOF) per candidate design of the max-probability "
              "objective"},
             o.samples, 10, 1000000, 2000);
+  defaulted_section(v,
+                    {"min_probability",
+                     "chance constraints: minimise the objective (min-impulse or "
+                     "min-liftoff-mass) subject to P(requirement met) >= each level given, under "
+                     "the monte_carlo section, with optimization.samples common 2DOF samples"},
+                    o.min_probability,
+                    [&](ConfigVisitor& v, ProbabilityLevels& p) { describe_levels(v, p, o, r); });
+  choice(v, {"refine", "fidelity ladder of max-probability and min_probability"}, o.refine,
+         kRefinements, Refinement::none);
+  v.integer({"refine_samples", "common 6DOF samples per candidate of refine: 6dof"},
+            o.refine_samples, 10, 100000, 300);
   if (v.reading()) {
     // Limits that moved to the requirements: named where they now live, never ignored.
     for (const auto& [key, quantity] : {std::pair{"min_rail_exit_speed", Quantity::speed},
@@ -1115,7 +1158,9 @@ void describe(ConfigVisitor& v, Config& c) {
   defaulted_section(v, {"requirements", "what the design must meet"}, c.requirements,
                     describe_requirements);
   defaulted_section(v, {"optimization", "`caliber optimize` and `caliber derive`"}, c.optimization,
-                    describe_optimization);
+                    [&](ConfigVisitor& v, OptimizationConfig& o) {
+                      describe_optimization(v, o, c.requirements);
+                    });
   defaulted_section(v, {"simulation", "how flights are integrated"}, c.simulation,
                     describe_simulation);
   optional_section(v, {"monte_carlo", "the design file's own Monte Carlo study"}, c.monte_carlo,
