@@ -405,6 +405,62 @@ MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
   return study;
 }
 
+ReportTable robust_comparison_table(const RobustComparison& r) {
+  ReportTable t;
+  t.id = "robust-comparison";
+  const std::string name = r.chance ? "chance-constrained design" : "robust design";
+  t.header = {"", "nominal optimum", name};
+  if (r.chance) t.header.push_back("required (optimization.min_probability)");
+  const auto percent = [](const Probability& p) {
+    return fixed("%.1f %%", 100 * p.estimate) + " [" + fixed("%.1f", 100 * p.low) + ", " +
+           fixed("%.1f", 100 * p.high) + "]";
+  };
+  const auto row = [&](std::vector<std::string> cells) {
+    cells.resize(t.header.size());
+    t.rows.push_back(std::move(cells));
+  };
+  row({"total impulse [N s]", fixed("%.1f", r.nominal.point.impulse),
+       fixed("%.1f", r.robust.point.impulse)});
+  row({"empty mass [kg]", fixed("%.3f", r.nominal.point.empty_mass),
+       fixed("%.3f", r.robust.point.empty_mass)});
+  row({"fin size D [m]", fixed("%.4f", r.nominal.point.fin_size),
+       fixed("%.4f", r.robust.point.fin_size)});
+  const std::size_t nr = r.requirement_names.size();
+  const auto level = [&](std::size_t i) -> std::string {
+    for (const ChanceConstraint& k : r.levels) {
+      if (k.index == i) return ">= " + fixed("%.1f %%", 100 * k.level);
+    }
+    return r.chance && i < nr ? "at the nominal point" : "";
+  };
+  for (std::size_t i = 0; i <= nr; ++i) {
+    const std::string req = i < nr ? r.requirement_names[i] : "all requirements together";
+    row({"P(" + req + "), in the loop (2DOF, " + std::to_string(r.loop_study.samples) +
+             " common samples)",
+         percent(i < nr ? r.nominal.in_loop.of(i) : r.nominal.in_loop.all()),
+         percent(i < nr ? r.robust.in_loop.of(i) : r.robust.in_loop.all()), level(i)});
+  }
+  for (std::size_t i = 0; i <= nr && i < r.robust.fresh.probabilities.size(); ++i) {
+    const std::string req = i < nr ? r.requirement_names[i] : "all requirements together";
+    row({"P(" + req + "), fresh 6DOF Monte Carlo (" + std::to_string(r.fresh_study.samples) +
+             " samples, seed " + std::to_string(r.fresh_study.seed) + ")",
+         percent(r.nominal.fresh.probabilities[i].probability),
+         percent(r.robust.fresh.probabilities[i].probability), level(i)});
+  }
+  if (r.refinement) {
+    row({"P(all requirements together), 6DOF in the loop (" +
+             std::to_string(r.refine_study.samples) + " common samples, optimization.refine)",
+         "", percent(r.refinement->estimate.all())});
+  }
+  t.caption =
+      "95 % Wilson intervals; failed samples count as not met. In the loop: the common samples "
+      "the search used (optimistic by its selection on them); fresh: another seed, the 6DOF.";
+  if (r.chance) {
+    for (const ChanceVerdict& v : chance_verdicts(r))
+      t.caption += " " + v.name + ": " + v.text() + ".";
+  }
+  return t;
+}
+
 std::string design_verdict(const DesignJob& job) {
   std::string text = job.verdict.summary;
   if (!job.feasible) {
@@ -516,6 +572,20 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
                      (h.band.empty() ? "" : "; the requirement in red"));
   }
   report.preformatted(job.mc_text, "Monte Carlo output");
+  if (job.robust) {
+    const RobustComparison& r = *job.robust;
+    report.heading(r.chance ? "Chance-constrained design against the nominal optimum"
+                            : "Robust design against the nominal optimum");
+    report.paragraph(
+        std::string(r.chance ? "The chance-constrained design minimises the objective subject to "
+                               "optimization.min_probability"
+                             : "The robust design maximises P(every requirement)") +
+        " under the monte_carlo section; the report's other sections are of it.");
+    report.table(robust_comparison_table(r));
+    report.svg(robust_apogee_histogram_svg(r, job.design.requirements), "robust_apogee.svg",
+               "apogee in the two fresh 6DOF Monte Carlos (common bins, failed samples "
+               "excluded), the requirement band in red");
+  }
   report.heading("Run");
   report.paragraph(
       "Every table above is also in the CSV files beside this report, with the gnuplot scripts "
@@ -574,6 +644,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   std::optional<DesignEvaluation> robust_two;
   std::optional<SixDofCheck> robust_six;
   if (opt.robust) {
+    job.robust = opt.robust;
     robust_two = DesignProblem(c).evaluate(opt.robust->robust.point);
     job.evaluation = *robust_two;
     robust_six = check_with_6dof(opt.design);

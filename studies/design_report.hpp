@@ -2,6 +2,7 @@
 // `caliber design`: the main job. Requirement derivation and optimization with the 2DOF, the
 // 6DOF check with the verification loop, the Monte Carlo robustness check, and one report.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,7 +41,15 @@ struct DesignJob {
   /// Mach of the 6DOF flight at rail exit and at burnout: where the CP is drawn (0: not flown).
   double liftoff_mach = 0.0, burnout_mach = 0.0;
   McSummary mc;  ///< the Monte Carlo robustness check's statistics
+  /// max-probability or chance constraints: the nominal optimum and the robust design compared.
+  std::optional<RobustComparison> robust;
 };
+
+struct ReportTable;  // studies/html_report.hpp (which includes this header)
+/// id "robust-comparison": the nominal optimum and the robust (or chance-constrained) design
+/// side by side: variables, P(each requirement) in the loop and in the fresh 6DOF Monte Carlo
+/// with their Wilson intervals, and the levels of chance constraints.
+ReportTable robust_comparison_table(const RobustComparison& comparison);
 
 /// The report's verdict: one sentence, then each failed check on its own line.
 std::string design_verdict(const DesignJob& job);

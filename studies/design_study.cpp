@@ -177,12 +177,18 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
 
 namespace {
 
-// A design's fresh Monte Carlo: `caliber mc`'s summary of the study's samples.
-McSummary fresh_monte_carlo(const Config& design, const MonteCarloConfig& study, int threads) {
+// A design's fresh Monte Carlo: `caliber mc`'s summary of the study's samples, and the apogees
+// of those that flew.
+McSummary fresh_monte_carlo(const Config& design, const MonteCarloConfig& study, int threads,
+                            std::vector<double>& apogees) {
   const MonteCarloRunner runner(design, study);
   std::vector<std::size_t> idx(static_cast<std::size_t>(study.samples));
   std::iota(idx.begin(), idx.end(), std::size_t{0});
-  return summarise_monte_carlo(design, study, runner.input_names(), runner.run(idx, threads, {}));
+  const std::vector<McSample> flown = runner.run(idx, threads, {});
+  for (const McSample& m : flown) {
+    if (m.ok && std::isfinite(m.outputs[kApogee])) apogees.push_back(m.outputs[kApogee]);
+  }
+  return summarise_monte_carlo(design, study, runner.input_names(), flown);
 }
 
 // P(all requirements together) of a summary (a landing row may follow it).
@@ -198,7 +204,7 @@ RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
   RobustDesignSide side;
   side.point = x;
   side.in_loop = p.estimate(x, width, threads);
-  side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads);
+  side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads, side.fresh_apogees);
   const Probability& f = all_together(side.fresh);
   const double loop = side.in_loop.all().estimate;
   side.disagrees = loop < f.low || loop > f.high;
@@ -466,6 +472,81 @@ std::string robust_json(const RobustComparison& r) {
                                  {"at_refined_design", interval(x.estimate.all())}};
   }
   return json_text(j);
+}
+
+std::string robust_apogee_histogram_svg(const RobustComparison& r, const RequirementsConfig& q,
+                                        int bins) {
+  const double band_lo = q.apogee - q.apogee_tolerance, band_hi = q.apogee + q.apogee_tolerance;
+  double lo = band_lo, hi = band_hi;
+  for (const auto* d : {&r.nominal, &r.robust}) {
+    for (double a : d->fresh_apogees) {
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    }
+  }
+  const double width = (hi - lo) / bins;
+  // Common bins: bin k is [lo + k width, lo + (k+1) width), the highest apogee in the last.
+  const auto count = [&](const std::vector<double>& v) {
+    std::vector<long> n(static_cast<std::size_t>(bins), 0);
+    for (double a : v) {
+      const int k = std::min(bins - 1, static_cast<int>((a - lo) / width));
+      ++n[static_cast<std::size_t>(std::max(0, k))];
+    }
+    return n;
+  };
+  const std::vector<long> cn = count(r.nominal.fresh_apogees), cr = count(r.robust.fresh_apogees);
+  long top = 1;
+  for (int k = 0; k < bins; ++k) top = std::max({top, cn[k], cr[k]});
+  const double w = 760, h = 340, left = 60, right = 20, up = 50, down = 45;
+  const double pw = w - left - right, ph = h - up - down;
+  const auto X = [&](double a) { return left + (a - lo) / (hi - lo) * pw; };
+  const auto Y = [&](double n) { return up + ph - n / static_cast<double>(top) * ph; };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
+    << "\" viewBox=\"0 0 " << w << " " << h << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<rect x=\"" << left << "\" y=\"" << up << "\" width=\"" << pw << "\" height=\"" << ph
+    << "\" fill=\"none\" stroke=\"#888\"/>\n";
+  const std::string name = r.chance ? "chance-constrained design" : "robust design";
+  const auto bars = [&](const std::vector<long>& n, const char* fill) {
+    for (int k = 0; k < bins; ++k) {
+      if (n[k] == 0) continue;
+      const double x0 = X(lo + k * width), x1 = X(lo + (k + 1) * width);
+      s << "<rect x=\"" << f("%.2f", x0) << "\" y=\"" << f("%.2f", Y(n[k])) << "\" width=\""
+        << f("%.2f", x1 - x0) << "\" height=\"" << f("%.2f", up + ph - Y(n[k])) << "\" fill=\""
+        << fill << "\" fill-opacity=\"0.5\" stroke=\"" << fill << "\"/>\n";
+    }
+  };
+  bars(cn, "#888888");
+  bars(cr, "#1f5fbf");
+  for (double b : {band_lo, band_hi}) {
+    s << "<line x1=\"" << f("%.2f", X(b)) << "\" y1=\"" << up << "\" x2=\"" << f("%.2f", X(b))
+      << "\" y2=\"" << up + ph << "\" stroke=\"#c00\" stroke-width=\"2\"/>\n";
+  }
+  for (int t = 0; t <= 5; ++t) {
+    const double a = lo + t * (hi - lo) / 5;
+    s << "<text x=\"" << f("%.1f", X(a)) << "\" y=\"" << up + ph + 16
+      << "\" text-anchor=\"middle\">" << f("%.0f", a) << "</text>\n";
+    const double n = t * static_cast<double>(top) / 5;
+    s << "<text x=\"" << left - 6 << "\" y=\"" << f("%.1f", Y(n) + 4) << "\" text-anchor=\"end\">"
+      << f("%.0f", n) << "</text>\n";
+  }
+  s << "<text x=\"" << left + pw / 2 << "\" y=\"" << h - 8
+    << "\" text-anchor=\"middle\">apogee above the site [m] (6DOF, " << r.fresh_study.samples
+    << " fresh samples each, seed " << r.fresh_study.seed << "; " << f("%.0f", width)
+    << " m bins; the band in red)</text>\n"
+    << "<text x=\"14\" y=\"" << up + ph / 2 << "\" transform=\"rotate(-90 14 " << up + ph / 2
+    << ")\" text-anchor=\"middle\">samples per bin</text>\n";
+  const auto legend = [&](double y, const char* fill, const std::string& label,
+                          const RobustDesignSide& d) {
+    s << "<rect x=\"" << left + 10 << "\" y=\"" << y - 10 << "\" width=\"14\" height=\"10\" fill=\""
+      << fill << "\" fill-opacity=\"0.5\" stroke=\"" << fill << "\"/><text x=\"" << left + 30
+      << "\" y=\"" << y << "\">" << label << ": " << d.fresh_apogees.size() << " binned, "
+      << d.fresh.failed << " failed (excluded)</text>\n";
+  };
+  legend(20, "#888888", "nominal optimum", r.nominal);
+  legend(38, "#1f5fbf", name, r.robust);
+  s << "</svg>\n";
+  return s.str();
 }
 
 OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) {

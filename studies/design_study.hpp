@@ -71,6 +71,9 @@ struct RobustDesignSide {
   DesignPoint point;
   ProbabilityEstimate in_loop;
   McSummary fresh;
+  /// The fresh run's apogees [m above the site] of its successful samples (for the report's
+  /// histograms; fresh.failed counts the others).
+  std::vector<double> fresh_apogees;
   /// The in-loop P(all) lies outside the fresh run's Wilson interval.
   bool disagrees = false;
 };
@@ -118,6 +121,12 @@ std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& comparison);
 std::string format_robust_text(const RobustComparison& comparison);
 /// robust.json: both designs' variables and probabilities with their Wilson intervals.
 std::string robust_json(const RobustComparison& comparison);
+
+/// The report's overlaid apogee histograms of the two fresh 6DOF Monte Carlos: `bins` common
+/// bins from the lowest to the highest apogee of either (failed samples excluded and counted in
+/// the legend), the requirement band as two vertical lines. An SVG document.
+std::string robust_apogee_histogram_svg(const RobustComparison& comparison,
+                                        const RequirementsConfig& requirements, int bins = 40);
 
 /// An optimized design and what it does.
 struct OptimizeStudy {

@@ -19,6 +19,7 @@
 #include "optimize/solvers.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
+#include "studies/html_report.hpp"
 #include "studies/mc_study.hpp"
 
 using namespace caliber;
@@ -100,6 +101,20 @@ Probability fresh_probability(const Config& design, MonteCarloConfig study, std:
       summarise_monte_carlo(design, study, runner.input_names(), runner.run(idx, 2, {}));
   // "all requirements together" follows the requirements (McRequirements order).
   return m.probabilities[McRequirements(design.requirements).size()].probability;
+}
+
+// The CLI's comparison with few samples: 100 common, 60 fresh.
+Config small_comparison_config() {
+  Config c = second_with_study(100);
+  c.monte_carlo->samples = 60;
+  return c;
+}
+
+RobustComparison small_comparison(const Config& c) {
+  Config nominal_config = c;
+  nominal_config.optimization.objective = Objective::min_impulse;
+  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
+  return compute_robust_comparison(c, nominal.result.point, 2);
 }
 
 }  // namespace
@@ -252,12 +267,8 @@ TEST_CASE("robust: the second rocket's robust design beats its nominal optimum",
 TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
   // The CLI's path (compute_robust_comparison): both designs re-checked by a fresh 6DOF Monte
   // Carlo with seed + 1; the table and robust.json carry the same numbers.
-  Config c = second_with_study(100);
-  c.monte_carlo->samples = 60;
-  Config nominal_config = c;
-  nominal_config.optimization.objective = Objective::min_impulse;
-  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
-  const RobustComparison r = compute_robust_comparison(c, nominal.result.point, 2);
+  const Config c = small_comparison_config();
+  const RobustComparison r = small_comparison(c);
   CHECK(r.fresh_study.model == FlightModel::rigid_body_6dof);
   CHECK(r.fresh_study.seed == c.monte_carlo->seed + 1);
   CHECK(r.loop_study.model == FlightModel::point_mass_2dof);
@@ -428,4 +439,69 @@ TEST_CASE("chance constraints: the second rocket's design meets its levels in th
   const ChanceSolution s1 = solve_chance_constrained(p, nominal.result.point, 1);
   CHECK(s1.point.impulse == s.point.impulse);
   CHECK(s1.point.fin_size == s.point.fin_size);
+}
+
+TEST_CASE("robust: the report's comparison table and overlaid apogee histograms", "[robust]") {
+  // The comparison of the CLI's path with few samples: the table carries the same numbers as
+  // the comparison, the histograms bin every successful fresh sample of each design in common
+  // bins and count the failed ones, the band drawn at the requirement's edges.
+  const Config c = small_comparison_config();
+  RobustComparison r = small_comparison(c);
+  const ReportTable t = robust_comparison_table(r);
+  CHECK(t.id == "robust-comparison");
+  REQUIRE(t.header.size() == 3);
+  CHECK(t.rows[0][1] == format_fixed("%.1f", r.nominal.point.impulse));
+  CHECK(t.rows[0][2] == format_fixed("%.1f", r.robust.point.impulse));
+  // 3 variables, then in the loop and fresh, each requirement and all together.
+  const std::size_t nr = r.requirement_names.size();
+  REQUIRE(t.rows.size() == 3 + 2 * (nr + 1));
+  const Probability fa = r.robust.fresh.probabilities[nr].probability;
+  CHECK_THAT(t.rows[3 + 2 * nr + 1][2], Contains(format_fixed("%.1f %%", 100 * fa.estimate)) &&
+                                            Contains(format_fixed("%.1f", 100 * fa.low)));
+  CHECK_THAT(t.rows[3 + 2 * nr + 1][0], Contains("fresh 6DOF") && Contains("seed 5"));
+  for (const auto* d : {&r.nominal, &r.robust})
+    CHECK(static_cast<long>(d->fresh_apogees.size()) + d->fresh.failed == 60);
+  const std::string svg = robust_apogee_histogram_svg(r, c.requirements, 20);
+  for (const auto* d : {&r.nominal, &r.robust}) {
+    CHECK_THAT(svg, Contains(std::to_string(d->fresh_apogees.size()) + " binned, " +
+                             std::to_string(d->fresh.failed) + " failed (excluded)"));
+  }
+  CHECK_THAT(svg, Contains("<svg") && Contains("stroke=\"#c00\"") && Contains("</svg>"));
+  // The bars of both designs: as many rectangles as non-empty bins (plus the frame and the two
+  // legend swatches), so every sample is in one bin of the 20.
+  std::size_t rects = 0;
+  for (std::size_t at = svg.find("<rect"); at != std::string::npos; at = svg.find("<rect", at + 1))
+    ++rects;
+  CHECK(rects >= 3 + 2);
+  CHECK(rects <= 3 + 2 * 20);
+  // The fidelity note names the refinement's key when the in-loop P(all) misses the fresh
+  // interval and no refinement ran.
+  r.robust.disagrees = true;
+  CHECK_THAT(format_robust_text(r), Contains("optimization.refine: 6dof re-runs the narrowest "
+                                             "stage"));
+}
+
+TEST_CASE("robust: the 6DOF refinement starts from the 2DOF optimum and does not lose",
+          "[robust]") {
+  // The narrowest stage on 6DOF common samples: the in-loop study is the 6DOF with
+  // refine_samples; the search returns the best point it evaluated, so its smoothed P at the
+  // narrowest width is at least that of its start (the 2DOF optimum).
+  Config c = second_with_study(200);
+  c.optimization.refine_samples = 60;
+  const ProbabilityProblem two(c);
+  const DesignPoint x = two.design().point(two.design().start());
+  const ProbabilityProblem six(c, FlightModel::rigid_body_6dof, c.optimization.refine_samples);
+  CHECK(six.study().model == FlightModel::rigid_body_6dof);
+  CHECK(six.study().samples == 60);
+  CHECK(six.study().seed == two.study().seed);  // the same common random numbers
+  const Refinement6dof r = refine_with_6dof(six, x, 2);
+  CHECK(r.estimate.samples == 60);
+  CHECK(r.evaluations > 1);
+  CHECK(r.estimate.smooth >= r.at_start.smooth);
+  // The 6DOF count differs from the 2DOF one at the same design (what the refinement is for):
+  // the static margin of the 6DOF includes the angle of attack the 2DOF does not fly.
+  const ProbabilityEstimate e2 =
+      ProbabilityProblem(c, FlightModel::point_mass_2dof, 60).estimate(x, kChanceWidths.back(), 2);
+  CHECK(e2.samples == 60);
+  CHECK(e2.smooth != r.at_start.smooth);
 }
