@@ -712,17 +712,33 @@ MassModelParameters Config::mass_parameters() const {
       throw InputError(what + ": a wall needs a thickness > 0 m and a density > 0 kg/m^3");
     }
   };
-  const NoseGeometry nose = make_nose_geometry(a.nose);
   const std::optional<WallConfig> nose_wall = rocket.nose.wall ? rocket.nose.wall : m.nose_wall;
   if (rocket.nose.mass || nose_wall) {
-    double mass = 0.0;
-    if (rocket.nose.mass) {
-      mass = *rocket.nose.mass;
-    } else {
-      check_wall(*nose_wall, "the nose");
-      mass = shell_area(nose.x, nose.r) * nose_wall->thickness * nose_wall->density;
+    // Every Monte Carlo sample rebuilds its mass model from the same nose (a sample varies
+    // masses, never the geometry), and the nose's profile and shell integrals were 70 % of a
+    // 2DOF sample's time: the last nose's shell is kept per thread, computed from the same
+    // inputs, so the same numbers.
+    struct NoseShell {
+      Nose nose;
+      std::optional<double> mass;
+      std::optional<WallConfig> wall;
+      MassComponent shell;
+    };
+    thread_local std::optional<NoseShell> last;
+    if (!(last && last->nose == a.nose && last->mass == rocket.nose.mass &&
+          last->wall == nose_wall)) {
+      const NoseGeometry nose = make_nose_geometry(a.nose);
+      double mass = 0.0;
+      if (rocket.nose.mass) {
+        mass = *rocket.nose.mass;
+      } else {
+        check_wall(*nose_wall, "the nose");
+        mass = shell_area(nose.x, nose.r) * nose_wall->thickness * nose_wall->density;
+      }
+      last = NoseShell{a.nose, rocket.nose.mass, nose_wall,
+                       shell_of_revolution({"nose"}, mass, nose.x, nose.r)};
     }
-    p.components.push_back(shell_of_revolution({"nose"}, mass, nose.x, nose.r));
+    p.components.push_back(last->shell);
   }
   for (std::size_t i = 0; i < a.sections.size(); ++i) {
     const BodySection& s = a.sections[i];
