@@ -260,7 +260,7 @@ std::string ChanceVerdict::text() const {
   const std::string lvl = f("%.1f", 100 * level) + " %";
   if (!loop_met) {
     return "MISSED in the loop: " + std::to_string(met) + " of " + std::to_string(samples) +
-           " samples, below " + lvl + " (the levels are out of reach within the bounds)";
+           " samples, below " + lvl;
   }
   if (fresh_missed) return "MISSED by the fresh 6DOF check: its estimate is below " + lvl;
   if (!fresh_met) {
@@ -277,7 +277,8 @@ std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& r) {
     ChanceVerdict v;
     v.name = k.index < nr ? r.requirement_names[k.index] : "all requirements together";
     v.level = k.level;
-    const ProbabilityEstimate& e = r.robust.in_loop;
+    // The samples the design was chosen on: the 6DOF refinement's when it ran.
+    const ProbabilityEstimate& e = r.refinement ? r.refinement->estimate : r.robust.in_loop;
     v.samples = e.samples;
     v.met = k.index < nr ? e.met[k.index] : e.met_all;
     v.fresh = k.index < nr ? r.robust.fresh.probabilities[k.index].probability
@@ -349,8 +350,9 @@ std::string format_robust_text(const RobustComparison& r) {
           return percent(d.fresh.probabilities[i].probability);
         });
   if (r.chance) {
-    out << "  chance constraints (in the loop: the count at the narrowest width; fresh: 6DOF, "
-           "95 % Wilson interval)\n";
+    out << "  chance constraints (in the loop: the count at the narrowest width on the "
+        << (r.refinement ? "6DOF refinement's" : "2DOF") << " common samples; fresh: 6DOF, 95 % "
+        << "Wilson interval)\n";
     bool all_met = true;
     for (const ChanceVerdict& v : chance_verdicts(r)) {
       out << "    " << pad(v.name, 46) << ">= " << f("%.1f", 100 * v.level) << " %: loop " << v.met

@@ -505,3 +505,40 @@ TEST_CASE("robust: the 6DOF refinement starts from the 2DOF optimum and does not
   CHECK(e2.samples == 60);
   CHECK(e2.smooth != r.at_start.smooth);
 }
+
+TEST_CASE("chance constraints: a level is met only when every check reaches it",
+          "[robust][chance]") {
+  // One requirement at 90 %: the in-loop count and the whole fresh Wilson interval must reach
+  // it; a fresh estimate below it is a miss, an interval across it is not shown met.
+  RobustComparison r;
+  r.chance = true;
+  r.requirement_names = {"apogee within the band"};
+  r.levels = {{0, 0.9}};
+  r.robust.in_loop.samples = 1000;
+  r.robust.in_loop.met = {900};
+  r.robust.in_loop.met_all = 900;
+  const auto with_fresh = [&](double estimate, double low, double high) {
+    r.robust.fresh.probabilities = {{"apogee within the band", 0, {estimate, low, high}},
+                                    {"all requirements together", 0, {estimate, low, high}}};
+    return chance_verdicts(r).at(0);
+  };
+  ChanceVerdict v = with_fresh(0.93, 0.91, 0.95);
+  CHECK((v.loop_met && v.fresh_met && !v.fresh_missed));
+  CHECK_THAT(v.text(), Contains("met: the in-loop count and the whole fresh interval"));
+  v = with_fresh(0.91, 0.89, 0.93);
+  CHECK((v.loop_met && !v.fresh_met && !v.fresh_missed));
+  CHECK_THAT(v.text(), Contains("not shown"));
+  v = with_fresh(0.88, 0.86, 0.90);
+  CHECK(v.fresh_missed);
+  CHECK_THAT(v.text(), Contains("MISSED by the fresh 6DOF check"));
+  r.robust.in_loop.met = {899};
+  v = with_fresh(0.93, 0.91, 0.95);
+  CHECK(!v.loop_met);
+  CHECK_THAT(v.text(), Contains("MISSED in the loop: 899 of 1000"));
+  // After a 6DOF refinement the design was chosen on its samples: they are the loop's count.
+  r.refinement = Refinement6dof{};
+  r.refinement->estimate.samples = 300;
+  r.refinement->estimate.met = {280};
+  v = with_fresh(0.93, 0.91, 0.95);
+  CHECK((v.loop_met && v.met == 280 && v.samples == 300));
+}
