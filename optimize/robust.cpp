@@ -336,6 +336,7 @@ ChanceSearchResult minimize_with_chance_constraints(const SearchObjective& objec
     return std::all_of(g.begin(), g.end(), [](double x) { return x <= 0.0; });
   };
   double step = 0.1;
+  bool restarted = false, again = false;
   for (std::size_t stage = 0; stage < options.widths.size() && n > 0; ++stage) {
     ctx.width = options.widths[stage];
     ctx.opt = nlopt_create(NLOPT_LN_COBYLA, n);
@@ -353,8 +354,11 @@ ChanceSearchResult minimize_with_chance_constraints(const SearchObjective& objec
     nlopt_set_maxeval(ctx.opt, options.max_evaluations);
     std::vector<double> z = out.z;
     double fz = 0.0;
-    ctx.best_z.clear();
-    ctx.best_f = INFINITY;
+    if (!again) {  // the restart keeps what the stage found
+      ctx.best_z.clear();
+      ctx.best_f = INFINITY;
+    }
+    again = false;
     const nlopt_result r = nlopt_optimize(ctx.opt, z.data(), &fz);
     nlopt_destroy(ctx.opt);
     ctx.opt = nullptr;
@@ -364,6 +368,14 @@ ChanceSearchResult minimize_with_chance_constraints(const SearchObjective& objec
     chance_constraints(0, g.data(), n, z.data(), nullptr, &ctx);
     if (ctx.error) std::rethrow_exception(ctx.error);
     const bool met = std::all_of(g.begin(), g.end(), [](double x) { return x <= 0.0; });
+    if (!met && stage + 1 == options.widths.size() && !restarted) {
+      // The last stage ended outside a constraint: once more from there with a fresh trust
+      // region (COBYLA's linear models of the constraints are then rebuilt about the end).
+      restarted = again = true;
+      out.z = z;
+      --stage;
+      continue;
+    }
     out.z = z;
     if (!met && !ctx.best_z.empty()) {
       // Repair: the point nearest the stage's end on the segment to the best point that met
