@@ -542,3 +542,26 @@ TEST_CASE("chance constraints: a level is met only when every check reaches it",
   v = with_fresh(0.93, 0.91, 0.95);
   CHECK((v.loop_met && v.met == 280 && v.samples == 300));
 }
+
+TEST_CASE("chance constraints: the objective they minimise", "[robust][chance]") {
+  // Reference: the nominal design's own values. min-impulse: the total impulse over the
+  // nominal design's; min-liftoff-mass: the loaded mass over the nominal design's; each plus
+  // the nominal problem's fin tie-break (kFinTieBreak per unit of the scaled fin size).
+  Config c = second_with_study(100);
+  c.optimization.objective = Objective::min_impulse;
+  c.optimization.min_probability.apogee = 0.3;
+  const ProbabilityProblem pi(c);
+  const DesignPoint x = pi.design().point(pi.design().start());
+  const double tie = kFinTieBreak * pi.design().scaled(x)[2];
+  CHECK(pi.objective(x) == Approx(1.0 + tie).epsilon(1e-12));
+  DesignPoint more = x;
+  more.impulse *= 1.25;
+  CHECK(pi.objective(more) == Approx(1.25 + tie).epsilon(1e-12));
+  c.optimization.objective = Objective::min_liftoff_mass;
+  const ProbabilityProblem pm(c);
+  CHECK(pm.objective(x) == Approx(1.0 + tie).epsilon(1e-12));
+  DesignPoint heavier = x;
+  heavier.empty_mass += 1.0;  // the ballast takes it: the loaded mass grows by 1 kg
+  const double m0 = c.mass_model().loaded().mass;
+  CHECK(pm.objective(heavier) == Approx((m0 + 1.0) / m0 + tie).epsilon(1e-9));
+}

@@ -898,9 +898,14 @@ void describe_levels(ConfigVisitor& v, ProbabilityLevels& p, const OptimizationC
       {"all", "P(every requirement together) at least", Quantity::dimensionless, "", level}, p.all);
   v.require(!p.rail_exit_speed || r.min_rail_exit_speed.has_value(), "rail_exit_speed",
             "the requirements set no min_rail_exit_speed whose probability it could bound");
+  // Reported at the first level given.
+  const char* given = p.apogee            ? "apogee"
+                      : p.static_margin   ? "static_margin"
+                      : p.rail_exit_speed ? "rail_exit_speed"
+                                          : "all";
   v.require(!p.any() || o.objective == Objective::min_impulse ||
                 o.objective == Objective::min_liftoff_mass,
-            "apogee",
+            given,
             "chance constraints go with the objective min-impulse or min-liftoff-mass (what they "
             "minimise); max-probability and robust have no place for them");
 }
