@@ -5,8 +5,10 @@
 // against its nominal optimum in a fresh Monte Carlo with another seed.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "optimize/solvers.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
+#include "studies/html_report.hpp"
 #include "studies/mc_study.hpp"
 
 using namespace caliber;
@@ -98,6 +101,20 @@ Probability fresh_probability(const Config& design, MonteCarloConfig study, std:
       summarise_monte_carlo(design, study, runner.input_names(), runner.run(idx, 2, {}));
   // "all requirements together" follows the requirements (McRequirements order).
   return m.probabilities[McRequirements(design.requirements).size()].probability;
+}
+
+// The CLI's comparison with few samples: 100 common, 60 fresh.
+Config small_comparison_config() {
+  Config c = second_with_study(100);
+  c.monte_carlo->samples = 60;
+  return c;
+}
+
+RobustComparison small_comparison(const Config& c) {
+  Config nominal_config = c;
+  nominal_config.optimization.objective = Objective::min_impulse;
+  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
+  return compute_robust_comparison(c, nominal.result.point, 2);
 }
 
 }  // namespace
@@ -250,12 +267,8 @@ TEST_CASE("robust: the second rocket's robust design beats its nominal optimum",
 TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
   // The CLI's path (compute_robust_comparison): both designs re-checked by a fresh 6DOF Monte
   // Carlo with seed + 1; the table and robust.json carry the same numbers.
-  Config c = second_with_study(100);
-  c.monte_carlo->samples = 60;
-  Config nominal_config = c;
-  nominal_config.optimization.objective = Objective::min_impulse;
-  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
-  const RobustComparison r = compute_robust_comparison(c, nominal.result.point, 2);
+  const Config c = small_comparison_config();
+  const RobustComparison r = small_comparison(c);
   CHECK(r.fresh_study.model == FlightModel::rigid_body_6dof);
   CHECK(r.fresh_study.seed == c.monte_carlo->seed + 1);
   CHECK(r.loop_study.model == FlightModel::point_mass_2dof);
@@ -274,4 +287,281 @@ TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
         r.robust.in_loop.all().estimate);
   CHECK(j["nominal"]["fresh"]["all requirements together"]["estimate"].get<double>() ==
         r.nominal.fresh.probabilities[r.requirement_names.size()].probability.estimate);
+}
+
+// --- Chance constraints (optimization.min_probability) -------------------------------------
+
+namespace {
+
+// The toy of the chance constraints: minimise x = 2500 + 1000 z subject to P(a >= lo) >= level
+// (one margin, (a - lo) / 100 m) or P(lo <= a <= hi) >= level (the band's two margins).
+double solve_chance_toy(const Toy& t, bool band, double level) {
+  const MarginLayout one{{0}, 1};
+  const auto margins = [&](double x) -> SampleMargins {
+    if (band) return t.margins(x);
+    return [&t, x](std::size_t i, double* m) {
+      m[0] = (t.apogee(i, x) - t.lo) / 100.0;
+      return true;
+    };
+  };
+  ProbabilitySearchOptions o;
+  o.widths = kChanceWidths;
+  o.max_evaluations = 200;
+  o.ftol = 1e-8;
+  const SmoothProbabilities p = [&](const std::vector<double>& z, double width) {
+    const ProbabilityEstimate e =
+        estimate_probability(margins(Toy::x_of(z[0])), band ? kBand : one, t.z.size(), width, 2);
+    return std::vector<double>{e.smooth_of[0], e.smooth};
+  };
+  const SearchObjective f = [](const std::vector<double>& z) { return z[0]; };
+  const ChanceSearchResult r =
+      minimize_with_chance_constraints(f, p, {{0, level}}, 0, {}, {0.9}, o);
+  CHECK(r.feasible);
+  return Toy::x_of(r.z[0]);
+}
+
+// The second rocket's file with lines added to its optimization section (its last section).
+std::string second_with(const std::string& optimization_lines) {
+  std::ifstream in(kSecond);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str() + optimization_lines;
+}
+
+std::string load_error(const std::string& yaml) {
+  try {
+    load_config_text(yaml, "second_rocket.yaml",
+                     std::string(CALIBER_SOURCE_DIR) + "/tests/data/design");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("chance constraints: the least x with P >= level in closed form", "[robust][chance]") {
+  SECTION("one-sided: P(x + s Z >= lo) >= 0.9") {
+    // Reference: Phi((x - lo)/s) >= 0.9 <=> x >= lo + s Phi^-1(0.9) = 2900 + 128.155 m. With
+    // 200000 common samples the sample's 10 % quantile lies within s sqrt(0.09/N)/phi(1.2816)
+    // = 0.4 m of it; the logistic of width 0.02 x 100 m widens the error's sd by 0.07 %, 0.1 m
+    // of x; 1e-3 relative is 3 m.
+    const Toy t = make_toy(2900, 1e9, false, 100, 200000);
+    const double x = solve_chance_toy(t, false, 0.9);
+    const double best = 2900.0 + 100.0 * 1.2815515655446004;
+    CHECK(std::abs(x - best) / best < 1e-3);
+    CHECK(std::abs(x - best) < 1.0);  // what the sampling allows, tighter than the 1e-3
+  }
+  SECTION("a band: Phi((hi - x)/s) - Phi((lo - x)/s) >= 0.9, the lower root") {
+    // Reference: the least x of the closed form's 0.9 level set, found by bisection on it; the
+    // band 2700 to 3300 m is wide enough (2 Phi(3) - 1 = 0.997 at its centre).
+    const Toy t = make_toy(2700, 3300, false, 100, 200000);
+    double a = 2700.0, b = 3000.0;
+    for (int k = 0; k < 100; ++k) {
+      const double m = 0.5 * (a + b);
+      (t.exact(m) >= 0.9 ? b : a) = m;
+    }
+    const double x = solve_chance_toy(t, true, 0.9);
+    CHECK(std::abs(x - b) / b < 1e-3);
+    // At a 25 % different level the answer moves by 40 m: the test would see it.
+    CHECK(std::abs(x - solve_chance_toy(t, true, 0.675)) > 30.0);
+  }
+}
+
+TEST_CASE("chance constraints: the configuration", "[robust][chance][config]") {
+  const Config c = load_config_text(
+      second_with("  min_probability: {apogee: 0.9, static_margin: 0.95, all: 0.8}\n"),
+      "second_rocket.yaml", std::string(CALIBER_SOURCE_DIR) + "/tests/data/design");
+  CHECK(c.optimization.min_probability.apogee == 0.9);
+  CHECK(c.optimization.min_probability.static_margin == 0.95);
+  CHECK(c.optimization.min_probability.all == 0.8);
+  CHECK(!c.optimization.min_probability.rail_exit_speed);
+  // Levels in (0, 1), named by the file, line and key.
+  CHECK_THAT(load_error(second_with("  min_probability: {apogee: 1.0}\n")),
+             Contains("second_rocket.yaml:") && Contains("optimization.min_probability.apogee") &&
+                 Contains("(0, 1)"));
+  CHECK_THAT(load_error(second_with("  min_probability: {apogee: 0}\n")), Contains("(0, 1)"));
+  // Unknown requirement names.
+  CHECK_THAT(load_error(second_with("  min_probability: {apogee_band: 0.9}\n")),
+             Contains("optimization.min_probability.apogee_band: unknown key") &&
+                 Contains("static_margin"));
+  // A rail-exit level needs a rail-exit requirement.
+  CHECK_THAT(load_error(second_with("  min_probability: {rail_exit_speed: 0.9}\n")),
+             Contains("min_rail_exit_speed"));
+  // Only with an objective that they constrain.
+  std::string other = second_with("  min_probability: {apogee: 0.9}\n");
+  const std::string word = "objective: min-impulse";
+  other.replace(other.find(word), word.size(), "objective: max-probability");
+  CHECK_THAT(load_error(other), Contains("chance constraints go with the objective min-impulse or "
+                                         "min-liftoff-mass"));
+  // An uncertainty model is needed, as for max-probability.
+  CHECK_THROWS_WITH(ProbabilityProblem(c), Contains("optimization.min_probability needs a "
+                                                    "monte_carlo section"));
+}
+
+TEST_CASE("chance constraints: the second rocket's design meets its levels in the loop",
+          "[robust][chance]") {
+  // Minimum impulse subject to P(apogee in the band) >= 30 % and P(margin in the band) >= 80 %
+  // on 400 common samples, from the nominal optimum (P(apogee) 37 %, P(margin) 56 % there).
+  Config c = second_with_study(400);
+  c.optimization.objective = Objective::min_impulse;
+  c.optimization.min_probability.apogee = 0.30;
+  c.optimization.min_probability.static_margin = 0.80;
+  Config nominal_config = c;
+  nominal_config.optimization.min_probability = {};
+  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
+  REQUIRE(nominal.feasible);
+  const ProbabilityProblem p(c);
+  REQUIRE(p.chance().size() == 2);
+  // The graded requirements have levels: only the others stay nominal constraints.
+  for (std::size_t i : p.nominal_rows()) {
+    CHECK(p.design().requirements()[i].kind != Requirement::Kind::apogee);
+    CHECK(p.design().requirements()[i].kind != Requirement::Kind::margin_min);
+  }
+  const ProbabilityEstimate at_nominal = p.estimate(nominal.result.point, 0.02, 2);
+  REQUIRE(at_nominal.met[1] < 0.8 * 400);  // the start misses the margin's level
+  const ChanceSolution s = solve_chance_constrained(p, nominal.result.point, 2);
+  INFO(s.search.status << ", " << s.search.evaluations << " candidates, impulse " << s.point.impulse
+                       << " N s, fin " << s.point.fin_size << " m, mass " << s.point.empty_mass
+                       << ", nominal impulse " << nominal.result.point.impulse << ", apogee "
+                       << s.estimate.met[0] << "/400, margin " << s.estimate.met[1] << "/400");
+  CHECK(s.search.feasible);
+  // The levels in the loop, counted (not smoothed).
+  CHECK(s.estimate.met[0] >= 0.30 * 400);
+  CHECK(s.estimate.met[1] >= 0.80 * 400);
+  // The minimum: some level is active (a design with 3 % more of every probability would have
+  // cost impulse the objective saved), and the nominal constraints hold.
+  CHECK(std::min(s.estimate.met[0] - 0.30 * 400, s.estimate.met[1] - 0.80 * 400) < 12);
+  std::vector<double> g(p.nominal_rows().size());
+  p.constraints(s.point, g.data());
+  for (double v : g) CHECK(v <= 0.0);
+  // Bit-identical with 1 thread.
+  const ChanceSolution s1 = solve_chance_constrained(p, nominal.result.point, 1);
+  CHECK(s1.point.impulse == s.point.impulse);
+  CHECK(s1.point.fin_size == s.point.fin_size);
+}
+
+TEST_CASE("robust: the report's comparison table and overlaid apogee histograms", "[robust]") {
+  // The comparison of the CLI's path with few samples: the table carries the same numbers as
+  // the comparison, the histograms bin every successful fresh sample of each design in common
+  // bins and count the failed ones, the band drawn at the requirement's edges.
+  const Config c = small_comparison_config();
+  RobustComparison r = small_comparison(c);
+  const ReportTable t = robust_comparison_table(r);
+  CHECK(t.id == "robust-comparison");
+  REQUIRE(t.header.size() == 3);
+  CHECK(t.rows[0][1] == format_fixed("%.1f", r.nominal.point.impulse));
+  CHECK(t.rows[0][2] == format_fixed("%.1f", r.robust.point.impulse));
+  // 3 variables, then in the loop and fresh, each requirement and all together.
+  const std::size_t nr = r.requirement_names.size();
+  REQUIRE(t.rows.size() == 3 + 2 * (nr + 1));
+  const Probability fa = r.robust.fresh.probabilities[nr].probability;
+  CHECK_THAT(t.rows[3 + 2 * nr + 1][2], Contains(format_fixed("%.1f %%", 100 * fa.estimate)) &&
+                                            Contains(format_fixed("%.1f", 100 * fa.low)));
+  CHECK_THAT(t.rows[3 + 2 * nr + 1][0], Contains("fresh 6DOF") && Contains("seed 5"));
+  for (const auto* d : {&r.nominal, &r.robust})
+    CHECK(static_cast<long>(d->fresh_apogees.size()) + d->fresh.failed == 60);
+  const std::string svg = robust_apogee_histogram_svg(r, c.requirements, 20);
+  for (const auto* d : {&r.nominal, &r.robust}) {
+    CHECK_THAT(svg, Contains(std::to_string(d->fresh_apogees.size()) + " binned, " +
+                             std::to_string(d->fresh.failed) + " failed (excluded)"));
+  }
+  CHECK_THAT(svg, Contains("<svg") && Contains("stroke=\"#c00\"") && Contains("</svg>"));
+  // The bars of both designs: as many rectangles as non-empty bins (plus the frame and the two
+  // legend swatches), so every sample is in one bin of the 20.
+  std::size_t rects = 0;
+  for (std::size_t at = svg.find("<rect"); at != std::string::npos; at = svg.find("<rect", at + 1))
+    ++rects;
+  CHECK(rects >= 3 + 2);
+  CHECK(rects <= 3 + 2 * 20);
+  // The fidelity note names the refinement's key when the in-loop P(all) misses the fresh
+  // interval and no refinement ran.
+  r.robust.disagrees = true;
+  CHECK_THAT(format_robust_text(r), Contains("optimization.refine: 6dof re-runs the narrowest "
+                                             "stage"));
+}
+
+TEST_CASE("robust: the 6DOF refinement starts from the 2DOF optimum and does not lose",
+          "[robust]") {
+  // The narrowest stage on 6DOF common samples: the in-loop study is the 6DOF with
+  // refine_samples; the search returns the best point it evaluated, so its smoothed P at the
+  // narrowest width is at least that of its start (the 2DOF optimum).
+  Config c = second_with_study(200);
+  c.optimization.refine_samples = 60;
+  const ProbabilityProblem two(c);
+  const DesignPoint x = two.design().point(two.design().start());
+  const ProbabilityProblem six(c, FlightModel::rigid_body_6dof, c.optimization.refine_samples);
+  CHECK(six.study().model == FlightModel::rigid_body_6dof);
+  CHECK(six.study().samples == 60);
+  CHECK(six.study().seed == two.study().seed);  // the same common random numbers
+  const Refinement6dof r = refine_with_6dof(six, x, 2);
+  CHECK(r.estimate.samples == 60);
+  CHECK(r.evaluations > 1);
+  CHECK(r.estimate.smooth >= r.at_start.smooth);
+  // The 6DOF count differs from the 2DOF one at the same design (what the refinement is for):
+  // the static margin of the 6DOF includes the angle of attack the 2DOF does not fly.
+  const ProbabilityEstimate e2 =
+      ProbabilityProblem(c, FlightModel::point_mass_2dof, 60).estimate(x, kChanceWidths.back(), 2);
+  CHECK(e2.samples == 60);
+  CHECK(e2.smooth != r.at_start.smooth);
+}
+
+TEST_CASE("chance constraints: a level is met only when every check reaches it",
+          "[robust][chance]") {
+  // One requirement at 90 %: the in-loop count and the whole fresh Wilson interval must reach
+  // it; a fresh estimate below it is a miss, an interval across it is not shown met.
+  RobustComparison r;
+  r.chance = true;
+  r.requirement_names = {"apogee within the band"};
+  r.levels = {{0, 0.9}};
+  r.robust.in_loop.samples = 1000;
+  r.robust.in_loop.met = {900};
+  r.robust.in_loop.met_all = 900;
+  const auto with_fresh = [&](double estimate, double low, double high) {
+    r.robust.fresh.probabilities = {{"apogee within the band", 0, {estimate, low, high}},
+                                    {"all requirements together", 0, {estimate, low, high}}};
+    return chance_verdicts(r).at(0);
+  };
+  ChanceVerdict v = with_fresh(0.93, 0.91, 0.95);
+  CHECK((v.loop_met && v.fresh_met && !v.fresh_missed));
+  CHECK_THAT(v.text(), Contains("met: the in-loop count and the whole fresh interval"));
+  v = with_fresh(0.91, 0.89, 0.93);
+  CHECK((v.loop_met && !v.fresh_met && !v.fresh_missed));
+  CHECK_THAT(v.text(), Contains("not shown"));
+  v = with_fresh(0.88, 0.86, 0.90);
+  CHECK(v.fresh_missed);
+  CHECK_THAT(v.text(), Contains("MISSED by the fresh 6DOF check"));
+  r.robust.in_loop.met = {899};
+  v = with_fresh(0.93, 0.91, 0.95);
+  CHECK(!v.loop_met);
+  CHECK_THAT(v.text(), Contains("MISSED in the loop: 899 of 1000"));
+  // After a 6DOF refinement the design was chosen on its samples: they are the loop's count.
+  r.refinement = Refinement6dof{};
+  r.refinement->estimate.samples = 300;
+  r.refinement->estimate.met = {280};
+  v = with_fresh(0.93, 0.91, 0.95);
+  CHECK((v.loop_met && v.met == 280 && v.samples == 300));
+}
+
+TEST_CASE("chance constraints: the objective they minimise", "[robust][chance]") {
+  // Reference: the nominal design's own values. min-impulse: the total impulse over the
+  // nominal design's; min-liftoff-mass: the loaded mass over the nominal design's; each plus
+  // the nominal problem's fin tie-break (kFinTieBreak per unit of the scaled fin size).
+  Config c = second_with_study(100);
+  c.optimization.objective = Objective::min_impulse;
+  c.optimization.min_probability.apogee = 0.3;
+  const ProbabilityProblem pi(c);
+  const DesignPoint x = pi.design().point(pi.design().start());
+  const double tie = kFinTieBreak * pi.design().scaled(x)[2];
+  CHECK(pi.objective(x) == Approx(1.0 + tie).epsilon(1e-12));
+  DesignPoint more = x;
+  more.impulse *= 1.25;
+  CHECK(pi.objective(more) == Approx(1.25 + tie).epsilon(1e-12));
+  c.optimization.objective = Objective::min_liftoff_mass;
+  const ProbabilityProblem pm(c);
+  CHECK(pm.objective(x) == Approx(1.0 + tie).epsilon(1e-12));
+  DesignPoint heavier = x;
+  heavier.empty_mass += 1.0;  // the ballast takes it: the loaded mass grows by 1 kg
+  const double m0 = c.mass_model().loaded().mass;
+  CHECK(pm.objective(heavier) == Approx((m0 + 1.0) / m0 + tie).epsilon(1e-9));
 }
