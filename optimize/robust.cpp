@@ -416,9 +416,9 @@ bool graded_by_samples(const Requirement& q) {
 }
 
 MonteCarloConfig in_loop_study(const Config& c, FlightModel model, int samples) {
-  const bool chance = c.optimization.min_probability.any();
+  const bool chance = c.optimization.chance_constraints.any();
   const std::string what =
-      chance ? "optimization.min_probability" : "optimization.objective max-probability";
+      chance ? "optimization.chance_constraints" : "optimization.objective max-probability";
   const std::string need =
       what + " needs a monte_carlo section with parameters (the uncertainty model whose " +
       (chance ? "probabilities it bounds)" : "probability it maximises)");
@@ -437,7 +437,7 @@ MonteCarloConfig in_loop_study(const Config& c, FlightModel model, int samples) 
   return s;
 }
 
-// The chance constraints of optimization.min_probability on McRequirements' order (apogee,
+// The chance constraints of optimization.chance_constraints on McRequirements' order (apogee,
 // static margin, rail-exit speed when required), `all` last.
 std::vector<ChanceConstraint> chance_constraints_of(const ProbabilityLevels& l,
                                                     const McRequirements& g) {
@@ -465,11 +465,11 @@ ProbabilityProblem::ProbabilityProblem(const Config& config, FlightModel model, 
   layout_.requirements = graded_.size();
   for (std::size_t k = 0; k < graded_.margin_count(); ++k)
     layout_.owner.push_back(graded_.owner(k));
-  chance_ = chance_constraints_of(config.optimization.min_probability, graded_);
+  chance_ = chance_constraints_of(config.optimization.chance_constraints, graded_);
   // With chance constraints, a graded requirement without a level (and not covered by `all`)
   // is still asked for: at the nominal point, as in the nominal problem.
   std::vector<bool> bounded(graded_.size(),
-                            chance_.empty() || config.optimization.min_probability.all);
+                            chance_.empty() || config.optimization.chance_constraints.all);
   for (const ChanceConstraint& k : chance_) {
     if (k.index < bounded.size()) bounded[k.index] = true;
   }

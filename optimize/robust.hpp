@@ -140,7 +140,7 @@ class ProbabilityProblem {
   /// when that section changes the design (monte_carlo.nominal). The samples are flown with
   /// `model` (the 2DOF in the loop; the 6DOF for the refinement), `samples` of them (0:
   /// optimization.samples).
-  /// With chance constraints (optimization.min_probability), a requirement the samples grade
+  /// With chance constraints (optimization.chance_constraints), a requirement the samples grade
   /// but that has no level stays a nominal constraint.
   explicit ProbabilityProblem(const Config& config,
                               FlightModel model = FlightModel::point_mass_2dof, int samples = 0);
@@ -152,7 +152,7 @@ class ProbabilityProblem {
   const MonteCarloConfig& study() const { return study_; }
   /// Nominal requirements kept as constraints (indices into design().requirements()).
   const std::vector<std::size_t>& nominal_rows() const { return nominal_rows_; }
-  /// optimization.min_probability on graded()'s requirements (index size(): all together).
+  /// optimization.chance_constraints on graded()'s requirements (index size(): all together).
   const std::vector<ChanceConstraint>& chance() const { return chance_; }
   /// The chance-constrained objective at a design: the total impulse over the nominal design's
   /// (min-impulse) or the lift-off mass over its (min-liftoff-mass), plus the fin-size tie-break

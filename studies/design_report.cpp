@@ -410,7 +410,7 @@ ReportTable robust_comparison_table(const RobustComparison& r) {
   t.id = "robust-comparison";
   const std::string name = r.chance ? "chance-constrained design" : "robust design";
   t.header = {"", "nominal optimum", name};
-  if (r.chance) t.header.push_back("required (optimization.min_probability)");
+  if (r.chance) t.header.push_back("required (optimization.chance_constraints)");
   const auto percent = [](const Probability& p) {
     return fixed("%.1f %%", 100 * p.estimate) + " [" + fixed("%.1f", 100 * p.low) + ", " +
            fixed("%.1f", 100 * p.high) + "]";
@@ -593,7 +593,7 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
                             : "Robust design against the nominal optimum");
     report.paragraph(
         std::string(r.chance ? "The chance-constrained design minimises the objective subject to "
-                               "optimization.min_probability"
+                               "optimization.chance_constraints"
                              : "The robust design maximises P(every requirement)") +
         " under the monte_carlo section; the report's other sections are of it.");
     report.table(robust_comparison_table(r));

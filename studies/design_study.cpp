@@ -302,7 +302,7 @@ std::string format_robust_text(const RobustComparison& r) {
     const ChanceSolution& c = r.chance_solution;
     out << "\nchance-constrained design (objective "
         << (r.objective == Objective::min_liftoff_mass ? "min-liftoff-mass" : "min-impulse")
-        << " subject to optimization.min_probability under the monte_carlo section)\n  search: "
+        << " subject to optimization.chance_constraints under the monte_carlo section)\n  search: "
         << c.search.solver << " (" << c.search.status
         << (c.search.feasible ? "" : "; the last stage ended with a level unmet") << "); "
         << c.search.evaluations << " candidates x " << r.loop_study.samples
@@ -439,8 +439,8 @@ std::string robust_json(const RobustComparison& r) {
        r.chance ? r.chance_solution.search.evaluations : r.solution.search.evaluations}};
   JsonObject j{
       {"objective", r.chance ? (r.objective == Objective::min_liftoff_mass
-                                    ? "min-liftoff-mass with min_probability"
-                                    : "min-impulse with min_probability")
+                                    ? "min-liftoff-mass with chance_constraints"
+                                    : "min-impulse with chance_constraints")
                              : "max-probability"},
       {"in_loop",
        {{"model", "2dof"}, {"samples", r.loop_study.samples}, {"seed", r.loop_study.seed}}},
@@ -556,7 +556,7 @@ std::string robust_apogee_histogram_svg(const RobustComparison& r, const Require
 
 OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) {
   if (c.optimization.objective == Objective::max_probability ||
-      c.optimization.min_probability.any()) {
+      c.optimization.chance_constraints.any()) {
     // The uncertainty model is checked before any flight (a clear error without one).
     { const ProbabilityProblem check(c); }
     Config nominal = c;
@@ -564,7 +564,7 @@ OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) 
     // optimum of their own objective.
     if (c.optimization.objective == Objective::max_probability)
       nominal.optimization.objective = Objective::min_impulse;
-    nominal.optimization.min_probability = {};
+    nominal.optimization.chance_constraints = {};
     OptimizeStudy s = compute_optimize_study(nominal, verify, threads);
     s.robust = compute_robust_comparison(c, s.solution.result.point, threads);
     // Both as their samples flew them (a ballast a rounding below zero at zero), so that the
@@ -629,7 +629,7 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << "\n  solver status: " << sol.status << "; " << s.solution.evaluations << " 2DOF flights, "
       << f("%.3f", s.solution.seconds) << " s\n";
   if (s.robust && s.robust->chance) {
-    out << "  chance constraints (optimization.min_probability): this is the nominal optimum the "
+    out << "  chance constraints (optimization.chance_constraints): this is the nominal optimum the "
            "search starts from; the chance-constrained design, written to design.yaml, is "
            "compared with it at the end\n";
   } else if (s.robust) {

@@ -86,7 +86,7 @@ struct RobustDesignSide {
 struct RobustComparison {
   RobustDesignSide nominal, robust;
   RobustSolution solution;  ///< max-probability's search
-  /// Chance constraints (optimization.min_probability): their search instead, and the levels.
+  /// Chance constraints (optimization.chance_constraints): their search instead, and the levels.
   bool chance = false;
   Objective objective = Objective::max_probability;  ///< chance constraints: what they minimise
   ChanceSolution chance_solution;

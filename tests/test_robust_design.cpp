@@ -289,7 +289,7 @@ TEST_CASE("robust: the comparison's report and JSON", "[robust]") {
         r.nominal.fresh.probabilities[r.requirement_names.size()].probability.estimate);
 }
 
-// --- Chance constraints (optimization.min_probability) -------------------------------------
+// --- Chance constraints (optimization.chance_constraints) -------------------------------------
 
 namespace {
 
@@ -370,32 +370,32 @@ TEST_CASE("chance constraints: the least x with P >= level in closed form", "[ro
 
 TEST_CASE("chance constraints: the configuration", "[robust][chance][config]") {
   const Config c = load_config_text(
-      second_with("  min_probability: {apogee: 0.9, static_margin: 0.95, all: 0.8}\n"),
+      second_with("  chance_constraints: {apogee: 0.9, static_margin: 0.95, all: 0.8}\n"),
       "second_rocket.yaml", std::string(CALIBER_SOURCE_DIR) + "/tests/data/design");
-  CHECK(c.optimization.min_probability.apogee == 0.9);
-  CHECK(c.optimization.min_probability.static_margin == 0.95);
-  CHECK(c.optimization.min_probability.all == 0.8);
-  CHECK(!c.optimization.min_probability.rail_exit_speed);
+  CHECK(c.optimization.chance_constraints.apogee == 0.9);
+  CHECK(c.optimization.chance_constraints.static_margin == 0.95);
+  CHECK(c.optimization.chance_constraints.all == 0.8);
+  CHECK(!c.optimization.chance_constraints.rail_exit_speed);
   // Levels in (0, 1), named by the file, line and key.
-  CHECK_THAT(load_error(second_with("  min_probability: {apogee: 1.0}\n")),
-             Contains("second_rocket.yaml:") && Contains("optimization.min_probability.apogee") &&
+  CHECK_THAT(load_error(second_with("  chance_constraints: {apogee: 1.0}\n")),
+             Contains("second_rocket.yaml:") && Contains("optimization.chance_constraints.apogee") &&
                  Contains("(0, 1)"));
-  CHECK_THAT(load_error(second_with("  min_probability: {apogee: 0}\n")), Contains("(0, 1)"));
+  CHECK_THAT(load_error(second_with("  chance_constraints: {apogee: 0}\n")), Contains("(0, 1)"));
   // Unknown requirement names.
-  CHECK_THAT(load_error(second_with("  min_probability: {apogee_band: 0.9}\n")),
-             Contains("optimization.min_probability.apogee_band: unknown key") &&
+  CHECK_THAT(load_error(second_with("  chance_constraints: {apogee_band: 0.9}\n")),
+             Contains("optimization.chance_constraints.apogee_band: unknown key") &&
                  Contains("static_margin"));
   // A rail-exit level needs a rail-exit requirement.
-  CHECK_THAT(load_error(second_with("  min_probability: {rail_exit_speed: 0.9}\n")),
+  CHECK_THAT(load_error(second_with("  chance_constraints: {rail_exit_speed: 0.9}\n")),
              Contains("min_rail_exit_speed"));
   // Only with an objective that they constrain.
-  std::string other = second_with("  min_probability: {apogee: 0.9}\n");
+  std::string other = second_with("  chance_constraints: {apogee: 0.9}\n");
   const std::string word = "objective: min-impulse";
   other.replace(other.find(word), word.size(), "objective: max-probability");
   CHECK_THAT(load_error(other), Contains("chance constraints go with the objective min-impulse or "
                                          "min-liftoff-mass"));
   // An uncertainty model is needed, as for max-probability.
-  CHECK_THROWS_WITH(ProbabilityProblem(c), Contains("optimization.min_probability needs a "
+  CHECK_THROWS_WITH(ProbabilityProblem(c), Contains("optimization.chance_constraints needs a "
                                                     "monte_carlo section"));
 }
 
@@ -405,10 +405,10 @@ TEST_CASE("chance constraints: the second rocket's design meets its levels in th
   // on 400 common samples, from the nominal optimum (P(apogee) 37 %, P(margin) 56 % there).
   Config c = second_with_study(400);
   c.optimization.objective = Objective::min_impulse;
-  c.optimization.min_probability.apogee = 0.30;
-  c.optimization.min_probability.static_margin = 0.80;
+  c.optimization.chance_constraints.apogee = 0.30;
+  c.optimization.chance_constraints.static_margin = 0.80;
   Config nominal_config = c;
-  nominal_config.optimization.min_probability = {};
+  nominal_config.optimization.chance_constraints = {};
   const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
   REQUIRE(nominal.feasible);
   const ProbabilityProblem p(c);
@@ -549,7 +549,7 @@ TEST_CASE("chance constraints: the objective they minimise", "[robust][chance]")
   // the nominal problem's fin tie-break (kFinTieBreak per unit of the scaled fin size).
   Config c = second_with_study(100);
   c.optimization.objective = Objective::min_impulse;
-  c.optimization.min_probability.apogee = 0.3;
+  c.optimization.chance_constraints.apogee = 0.3;
   const ProbabilityProblem pi(c);
   const DesignPoint x = pi.design().point(pi.design().start());
   const double tie = kFinTieBreak * pi.design().scaled(x)[2];

@@ -377,7 +377,7 @@ struct VariableRange {
   bool operator==(const VariableRange&) const = default;
 };
 
-/// Chance constraints (optimization.min_probability): the lowest probability, under the
+/// Chance constraints (optimization.chance_constraints): the lowest probability, under the
 /// monte_carlo section's uncertainty, of meeting each requirement (McRequirements' grading;
 /// `all`: every requirement together) that the design must reach. Any level turns the
 /// min-impulse or min-liftoff-mass objective into its chance-constrained form
@@ -401,7 +401,7 @@ struct OptimizationConfig {
   double design_wind = 0.0;
   /// Common Monte Carlo samples of the max-probability objective (optimize/robust.hpp).
   int samples = 2000;
-  ProbabilityLevels min_probability;
+  ProbabilityLevels chance_constraints;
   /// The robust search's last stage again on 6DOF samples (the fidelity ladder's top).
   Refinement refine = Refinement::none;
   int refine_samples = 300;  ///< common 6DOF samples of that stage

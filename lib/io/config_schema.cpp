@@ -939,13 +939,13 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o, const Requir
              "objective"},
             o.samples, 10, 1000000, 2000);
   defaulted_section(v,
-                    {"min_probability",
+                    {"chance_constraints",
                      "chance constraints: minimise the objective (min-impulse or "
                      "min-liftoff-mass) subject to P(requirement met) >= each level given, under "
                      "the monte_carlo section, with optimization.samples common 2DOF samples"},
-                    o.min_probability,
+                    o.chance_constraints,
                     [&](ConfigVisitor& v, ProbabilityLevels& p) { describe_levels(v, p, o, r); });
-  choice(v, {"refine", "fidelity ladder of max-probability and min_probability"}, o.refine,
+  choice(v, {"refine", "fidelity ladder of max-probability and chance_constraints"}, o.refine,
          kRefinements, Refinement::none);
   v.integer({"refine_samples", "common 6DOF samples per candidate of refine: 6dof"},
             o.refine_samples, 10, 100000, 300);
