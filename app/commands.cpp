@@ -24,6 +24,7 @@ namespace {
 std::vector<Override> overrides_of(const DesignOptions& d) {
   std::vector<Override> out;
   for (const std::string& s : d.sets) out.push_back(parse_override(s));
+  if (!d.units.empty()) out.push_back({"units", d.units});
   return out;
 }
 
@@ -41,7 +42,8 @@ int run_sim(const SimOptions& options) {
   const Config config = source_of(options.design).load(overrides);
   const bool want_trajectory = !options.trajectory.empty() || !options.design.out.empty();
   const SimStudy study = compute_sim_study(config, options.no_damping, want_trajectory);
-  write_stdout(options.json ? sim_summary_json(study) : format_sim_text(study));
+  write_stdout(options.json ? sim_summary_json(study)
+                            : format_sim_text(study, Display(config.units)));
   if (!options.trajectory.empty()) write_text_file(options.trajectory, sim_trajectory_csv(study));
   if (!options.design.out.empty()) {
     const std::filesystem::path dir(options.design.out);
@@ -77,7 +79,8 @@ int run_optimize_command(const OptimizeOptions& options) {
   std::string selection;
   if (config.motor_spec.catalog) {
     const CatalogStudy catalog = run_catalog_study(config, 0, dir);
-    selection = format_catalog_text(catalog) + "wrote " + dir + "/catalog_ranking.csv\n\n";
+    selection = format_catalog_text(catalog, Display(config.units)) + "wrote " + dir +
+                "/catalog_ranking.csv\n\n";
     if (!catalog.best()) {
       write_stdout(selection);
       return 1;
@@ -155,7 +158,7 @@ int run_sweep_command(const SweepOptions& options) {
                                                              : options.design.out);
   const auto files = write_sweep(sweep, dir);
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(base));
-  std::string text = format_sweep_text(sweep, spec, base.name) + "wrote";
+  std::string text = format_sweep_text(sweep, spec, base.name, Display(base.units)) + "wrote";
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
   for (const auto& f : files) text.append(" ").append(f.string());
   text.append(" ").append((dir / "config.resolved.yaml").string()).append("\n");

@@ -12,6 +12,7 @@ struct DesignOptions {
   std::string config;             ///< path, or empty for the built-in example
   std::vector<std::string> sets;  ///< --set path=value
   std::string out;                ///< --out DIR, or empty
+  std::string units;              ///< --units si|imperial (overrides the file's units), or empty
 };
 
 struct SimOptions {

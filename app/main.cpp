@@ -18,6 +18,15 @@ namespace {
 constexpr int kExitFailed = 1;
 constexpr int kExitUsage = 2;
 
+// --units on the commands whose printed values follow it (their CSV and JSON files stay SI).
+void add_units_option(CLI::App* cmd, caliber::cli::DesignOptions& d) {
+  const auto& systems = caliber::unit_system_words();
+  cmd->add_option("--units", d.units,
+                  "units of the printed values and the report's tables: " + systems.joined() +
+                      " (default: the design file's units, si)")
+      ->check(CLI::IsMember(systems.word_list()));
+}
+
 void add_design_options(CLI::App* cmd, caliber::cli::DesignOptions& d, bool with_out = true) {
   cmd->add_option("CONFIG", d.config,
                   "design file (YAML); without one, the built-in example irec-3km is used");
@@ -46,6 +55,7 @@ int run(int argc, char** argv) {
       "design",
       "the main job: derive requirements, optimize (2DOF), verify (6DOF), Monte Carlo, report");
   add_design_options(design_cmd, design);
+  add_units_option(design_cmd, design);
   design_cmd
       ->add_option("--threads", design_threads,
                    "OpenMP threads of the Monte Carlo and the catalog search (default: all)")
@@ -60,6 +70,7 @@ int run(int argc, char** argv) {
   caliber::cli::SimOptions sim;
   CLI::App* sim_cmd = app.add_subcommand("sim", "fly the design once and print the flight summary");
   add_design_options(sim_cmd, sim.design);
+  add_units_option(sim_cmd, sim.design);
   sim_cmd->add_option("--trajectory", sim.trajectory, "write the trajectory as CSV")
       ->type_name("FILE.csv");
   sim_cmd->add_flag("--json", sim.json, "print the summary as JSON instead of a table");
@@ -75,6 +86,7 @@ int run(int argc, char** argv) {
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "one-at-a-time sensitivity of apogee, max speed, max Mach and rail-exit speed");
   add_design_options(sweep_cmd, sweep.design);
+  add_units_option(sweep_cmd, sweep.design);
   sweep_cmd->add_option("--param", sweep.param, "config key path to vary, e.g. aerodynamics.cd")
       ->required();
   sweep_cmd->add_option("--from", sweep.from, "first value, unit allowed ('80 deg')")->required();
@@ -100,6 +112,7 @@ int run(int argc, char** argv) {
       "fins",
       "fin-sizing study: static margin over alpha x Mach, wind x rail-exit speed, fin size");
   add_design_options(fins_cmd, fins);
+  add_units_option(fins_cmd, fins);
 
   caliber::cli::DesignOptions response;
   CLI::App* response_cmd = app.add_subcommand(
@@ -112,6 +125,7 @@ int run(int argc, char** argv) {
       "search total impulse, empty mass and fin size that meet the requirements (2DOF), "
       "then verify with the 6DOF");
   add_design_options(optimize_cmd, optimize.design);
+  add_units_option(optimize_cmd, optimize.design);
   const auto& objectives = caliber::objective_words();
   const auto& solvers = caliber::solver_words();
   optimize_cmd->add_option("--objective", optimize.objective, "objective: " + objectives.joined())
@@ -131,6 +145,7 @@ int run(int argc, char** argv) {
       "derive",
       "requirement map over total impulse x empty mass and the empty-mass interval per impulse");
   add_design_options(derive_cmd, derive.design);
+  add_units_option(derive_cmd, derive.design);
   derive_cmd->add_option("--impulse-points", derive.impulse_points, "grid points in impulse")
       ->check(CLI::Range(2, 200));
   derive_cmd->add_option("--mass-points", derive.mass_points, "grid points in empty mass")
@@ -140,6 +155,7 @@ int run(int argc, char** argv) {
   CLI::App* mc_cmd = app.add_subcommand(
       "mc", "Monte Carlo robustness check of the design under an uncertainty model");
   add_design_options(mc_cmd, mc.design);
+  add_units_option(mc_cmd, mc.design);
   mc_cmd
       ->add_option("--study", mc.study,
                    "study file (YAML with a monte_carlo section; see studies/)")

@@ -77,17 +77,28 @@ bool Requirement::met(double v, double slack) const {
   return false;
 }
 
-std::string Requirement::text() const {
-  const std::string u = unit.empty() ? "" : " " + unit;
+std::string Requirement::shown_unit(const Display& display) const {
+  return quantity == Quantity::dimensionless ? unit : std::string(display.unit(quantity));
+}
+
+std::string Requirement::text(const Display& display) const {
+  const std::string su = shown_unit(display);
+  const std::string u = su.empty() ? "" : " " + su;
+  const std::string n = kind == Kind::launch_wind
+                            ? "static margin at rail exit in a " +
+                                  display.given(wind, Quantity::speed) + " " +
+                                  std::string(display.unit(Quantity::speed)) + " cross wind"
+                            : name;
+  const auto shown = [&](double x) { return display.given(x, quantity); };
   switch (sense) {
     case Sense::target:
-      return name + " " + fmt(limit) + " +- " + fmt(scale) + u;
+      return n + " " + shown(limit) + " +- " + shown(scale) + u;
     case Sense::at_least:
-      return name + " >= " + fmt(limit) + u;
+      return n + " >= " + shown(limit) + u;
     case Sense::at_most:
-      return name + " <= " + fmt(limit) + u;
+      return n + " <= " + shown(limit) + u;
   }
-  return name;
+  return n;
 }
 
 // What the empty mass leaves for the parts that scale with it (DesignEvaluation), and the
@@ -123,6 +134,7 @@ std::vector<Requirement> design_requirements(const Config& config) {
   const RequirementsConfig& r = config.requirements;
   std::vector<Requirement> out;
   out.push_back({Kind::apogee, Sense::target, "apogee", r.apogee, r.apogee_tolerance, "m"});
+  out.back().quantity = Quantity::length;
   out.push_back({Kind::margin_min, Sense::at_least, "static margin over the ascent",
                  r.static_margin_min, 1.0, "cal"});
   if (r.static_margin_max) {
@@ -133,15 +145,18 @@ std::vector<Requirement> design_requirements(const Config& config) {
     out.push_back({Kind::launch_wind, Sense::at_least,
                    "static margin at rail exit in a " + fmt(*r.min_launch_wind) + " m/s cross wind",
                    r.launch_wind_margin, 1.0, "cal"});
+    out.back().wind = *r.min_launch_wind;
   }
   out.push_back({Kind::max_mach, Sense::at_most, "max Mach", r.max_mach, r.max_mach, ""});
   if (r.min_rail_exit_speed) {
     out.push_back({Kind::min_rail_exit_speed, Sense::at_least, "rail-exit speed",
                    *r.min_rail_exit_speed, *r.min_rail_exit_speed, "m/s"});
+    out.back().quantity = Quantity::speed;
   }
   if (r.max_acceleration) {
     out.push_back({Kind::max_acceleration, Sense::at_most, "max acceleration", *r.max_acceleration,
                    *r.max_acceleration, "m/s^2"});
+    out.back().quantity = Quantity::acceleration;
   }
   if (r.min_thrust_to_weight) {
     out.push_back({Kind::min_thrust_to_weight, Sense::at_least, "thrust-to-weight",
@@ -158,6 +173,7 @@ std::vector<Requirement> design_requirements(const Config& config) {
         std::max(s.scalable, 1e-3),
         "kg"};
     q.physical = true;
+    q.quantity = Quantity::mass;
     out.push_back(q);
   }
   return out;

@@ -83,6 +83,9 @@ struct Requirement {
   double scale = 1.0;
   std::string unit;       ///< "m", "cal", "m/s", "m/s^2", ""
   bool physical = false;  ///< a limit of the model, not of the rules (structure_mass)
+  /// What limit and value are (dimensionless for calibers and ratios: `unit` says which).
+  Quantity quantity = Quantity::dimensionless;
+  double wind = 0.0;  ///< [m/s] launch_wind: the cross wind of its name
 
   /// The quantity measured on a design.
   double value(const DesignEvaluation& e) const;
@@ -92,7 +95,11 @@ struct Requirement {
   /// Whether a value meets it: the target's band is +- scale. `slack` in scaled units.
   bool met(double v, double slack = 1e-6) const;
   /// "static margin over the ascent >= 1 cal", "apogee 3000 +- 100 m".
-  std::string text() const;
+  std::string text() const { return text(Display()); }
+  /// The same in a unit system's units ("apogee 9842.5 +- 328.1 ft").
+  std::string text(const Display& display) const;
+  /// `unit` in a unit system ("ft", "cal").
+  std::string shown_unit(const Display& display) const;
 };
 
 /// The requirements of a configuration in a fixed order: apogee, margin_min, margin_max (if

@@ -117,6 +117,13 @@ FinWindow fin_window(const DesignProblem& p, const DesignPoint& at) {
   double lower = lo, upper = hi;
   bool found_lower = true, found_upper = true;
   std::string notes;
+  // The notes are for people: in the design's units.
+  const Display disp(p.config().units);
+  const auto len = [&](double x) { return disp.with_unit("%.4f", x, Quantity::length); };
+  const auto at_size = [&](const Requirement& q, double size, double value) {
+    return " (D " + len(size) + ": " + fixed(disp.value(value, q.quantity), 3) + " " +
+           q.shown_unit(disp) + "); ";
+  };
   try {
     for (const Edge& edge : edges) {
       auto g = [&](double size) { return edge.q->value(eval(size)) - edge.q->limit; };
@@ -125,8 +132,8 @@ FinWindow fin_window(const DesignProblem& p, const DesignPoint& at) {
         if (g_lo >= 0.0) continue;  // met already by the smallest fins
         if (g_hi < 0.0) {
           found_lower = false;
-          notes += edge.q->text() + " is not met even by the largest fins (D " + fixed(hi, 4) +
-                   " m: " + fixed(edge.q->value(eval(hi)), 3) + " " + edge.q->unit + "); ";
+          notes += edge.q->text(disp) + " is not met even by the largest fins" +
+                   at_size(*edge.q, hi, edge.q->value(eval(hi)));
           continue;
         }
         lower = std::max(lower, root(g, lo, hi, g_lo, g_hi, 1e-9));
@@ -134,8 +141,8 @@ FinWindow fin_window(const DesignProblem& p, const DesignPoint& at) {
         if (g_hi <= 0.0) continue;  // met still by the largest fins
         if (g_lo > 0.0) {
           found_upper = false;
-          notes += edge.q->text() + " is exceeded even by the smallest fins (D " + fixed(lo, 4) +
-                   " m: " + fixed(edge.q->value(eval(lo)), 3) + " " + edge.q->unit + "); ";
+          notes += edge.q->text(disp) + " is exceeded even by the smallest fins" +
+                   at_size(*edge.q, lo, edge.q->value(eval(lo)));
           continue;
         }
         upper = std::min(upper, root(g, lo, hi, g_lo, g_hi, 1e-9));
@@ -153,11 +160,11 @@ FinWindow fin_window(const DesignProblem& p, const DesignPoint& at) {
   if (!w.empty) {
     w.lower = lower;
     w.upper = upper;
-    if (w.lower_clipped) notes += "the lower edge is the fin-size bound " + fixed(lo, 4) + " m; ";
-    if (w.upper_clipped) notes += "the upper edge is the fin-size bound " + fixed(hi, 4) + " m; ";
+    if (w.lower_clipped) notes += "the lower edge is the fin-size bound " + len(lo) + "; ";
+    if (w.upper_clipped) notes += "the upper edge is the fin-size bound " + len(hi) + "; ";
   } else if (found_lower && found_upper) {
-    notes += "the lower margin limits need D >= " + fixed(lower, 4) +
-             " m, the upper one allows D <= " + fixed(upper, 4) + " m: no fin size meets both; ";
+    notes += "the lower margin limits need D >= " + len(lower) +
+             ", the upper one allows D <= " + len(upper) + ": no fin size meets both; ";
   }
   if (!notes.empty()) notes.resize(notes.size() - 2);
   w.note = notes;
@@ -172,6 +179,11 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
   out.fins = fin_window(p, s.result.point);
   if (s.feasible) return out;
   const double d = config.rocket.diameter;
+  // The findings are for people: in the design's units.
+  const Display disp(config.units);
+  const auto speed = [&](const char* format, double x) {
+    return disp.with_unit(format, x, Quantity::speed);
+  };
   const std::vector<Requirement>& req = p.requirements();
   bool margin_binds = false, apogee_binds = false;
   for (std::size_t i = 0; i < req.size(); ++i) {
@@ -186,7 +198,7 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
     o.relax_requirement = static_cast<int>(i);
     o.start = s.result.point;
     Relaxation x;
-    x.requirement = q.text();
+    x.requirement = q.text(disp);
     x.unit = q.unit;
     x.current = q.limit;
     try {
@@ -201,8 +213,9 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
           x.what = "apogee";
           x.needed = er.flight.apogee;
           x.text = "the apogee nearest the target that meets the other requirements is " +
-                   fixed(er.flight.apogee, 1) + " m (band " + fixed(q.limit - q.scale, 0) + " to " +
-                   fixed(q.limit + q.scale, 0) + " m)";
+                   disp.with_unit("%.1f", er.flight.apogee, Quantity::length) + " (band " +
+                   disp.number("%.0f", q.limit - q.scale, Quantity::length) + " to " +
+                   disp.with_unit("%.0f", q.limit + q.scale, Quantity::length) + ")";
           break;
         case Kind::margin_min:
           x.what = "lower limit of the static margin";
@@ -225,16 +238,17 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
           x.needed = lw.wind;
           x.unit = "m/s";
           x.text = "the largest launch wind of a design meeting the other requirements is " +
-                   fixed(lw.wind, 2) + " m/s (required " + fixed(x.current, 2) +
-                   " m/s): its margin at rail exit in " + fixed(x.current, 1) + " m/s is " +
+                   speed("%.2f", lw.wind) + " (required " + speed("%.2f", x.current) +
+                   "): its margin at rail exit in " + speed("%.1f", x.current) + " is " +
                    fixed(er.sm_required_wind, 3) + " cal against " + fixed(q.limit, 3);
           break;
         }
         default:
           x.what = q.name;
           x.needed = q.sense == Sense::at_least ? q.limit - by : q.limit + by;
-          x.text = "the " + q.name + " limit would have to be " + fixed(x.needed, 3) + " " +
-                   q.unit + " (now " + fixed(q.limit, 3) + ")";
+          x.text = "the " + q.name + " limit would have to be " +
+                   fixed(disp.value(x.needed, q.quantity), 3) + " " + q.shown_unit(disp) +
+                   " (now " + fixed(disp.value(q.limit, q.quantity), 3) + ")";
           break;
       }
       if (!x.suffices) x.text += "; relaxing it alone is not enough";
@@ -266,11 +280,12 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
       full.cg_travel_factor = 1.0;
       const DesignEvaluation ef = p.evaluate(full);
       const double own = (ef.cg_loaded - ef.cg_empty) / d;
-      x.text = x.suffices ? "the CG must travel no more than " + fixed(x.needed, 3) + " cal (" +
-                                fixed(1e3 * x.needed * d, 1) + " mm) from ignition to burnout, " +
-                                fixed(100 * r.point.cg_travel_factor, 1) + " % of the " +
-                                fixed(own, 3) + " cal this design's propellant gives"
-                          : "even a CG that did not travel would not meet every requirement";
+      x.text = x.suffices
+                   ? "the CG must travel no more than " + fixed(x.needed, 3) + " cal (" +
+                         disp.short_length(disp.si() ? "%.1f" : "%.2f", x.needed * d) +
+                         ") from ignition to burnout, " + fixed(100 * r.point.cg_travel_factor, 1) +
+                         " % of the " + fixed(own, 3) + " cal this design's propellant gives"
+                   : "even a CG that did not travel would not meet every requirement";
     } catch (const SimulationError& err) {
       x.text = "the CG-travel relaxation could not be computed: " + std::string(err.what());
     }
@@ -284,16 +299,17 @@ Diagnosis diagnose(const Config& config, const DesignSolution& s, SolverKind sol
     x.what = "total impulse";
     x.unit = "N s";
     x.current = config.optimization.impulse.max;
-    x.requirement = "impulse bound " + fixed(x.current, 0) + " N s";
+    x.requirement = "impulse bound " + disp.with_unit("%.0f", x.current, Quantity::impulse);
     try {
       const DesignSolution m = solve_requirements(more, solver);
       x.design = m.result.point;
       x.suffices = m.feasible;
       x.needed = m.result.point.impulse;
-      x.text = m.feasible ? "an impulse of " + fixed(x.needed, 0) + " N s (" +
-                                fixed(x.needed - x.current, 0) +
-                                " N s more than the bound) meets every requirement"
-                          : "even twice the impulse bound does not meet every requirement";
+      x.text = m.feasible
+                   ? "an impulse of " + disp.with_unit("%.0f", x.needed, Quantity::impulse) + " (" +
+                         disp.with_unit("%.0f", x.needed - x.current, Quantity::impulse) +
+                         " more than the bound) meets every requirement"
+                   : "even twice the impulse bound does not meet every requirement";
     } catch (const SimulationError& err) {
       x.text = "the impulse relaxation could not be computed: " + std::string(err.what());
     }

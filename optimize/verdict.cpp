@@ -66,13 +66,27 @@ std::vector<std::string> Verdict::failures() const {
 
 Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
                      const std::optional<SixDofCheck>& six,
-                     const std::optional<MonteCarloOutcome>& mc) {
+                     const std::optional<MonteCarloOutcome>& mc, const Display& display) {
   Verdict v;
+  const Display& d = display;
+  // A requirement's check in the display's units.
+  const auto check = [&](const std::string& stage, const Requirement& q, double value,
+                         const std::string& at) {
+    return VerdictCheck{stage,
+                        q.text(d),
+                        d.value(value, q.quantity),
+                        d.value(q.limit, q.quantity),
+                        q.shown_unit(d),
+                        q.met(value),
+                        true,
+                        at};
+  };
+  const std::string speed_unit(d.unit(Quantity::speed));
   const RequirementsConfig& r = p.config().requirements;
   const std::string s2 = "2DOF optimum", s6 = "6DOF check", smc = "Monte Carlo";
   // The 2DOF optimum: every requirement of the design problem.
   for (const Requirement& q : p.requirements()) {
-    VerdictCheck c{s2, q.text(), q.value(two), q.limit, q.unit, q.met(q.value(two)), true, ""};
+    VerdictCheck c = check(s2, q, q.value(two), "");
     if (q.kind == Kind::margin_min) c.where = where(two.margins.min, two.flight);
     if (q.kind == Kind::margin_max) c.where = where(two.margins.max, two.flight);
     if (q.kind == Kind::launch_wind) {
@@ -88,13 +102,13 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
   VerdictCheck wind{
       s2,
       "launch-wind limit (margin at rail exit >= " + fixed(lw.margin_required, 3) + " cal)",
-      lw.wind,
-      design_wind,
-      "m/s",
+      d.value(lw.wind, Quantity::speed),
+      d.value(design_wind, Quantity::speed),
+      speed_unit,
       lw.wind >= design_wind,
       false,
-      "design wind " + fixed(design_wind, 1) + " m/s: margin at rail exit " +
-          fixed(two.sm_design_wind, 3) + " cal at alpha " +
+      "design wind " + fixed(d.value(design_wind, Quantity::speed), 1) + " " + speed_unit +
+          ": margin at rail exit " + fixed(two.sm_design_wind, 3) + " cal at alpha " +
           fixed(rad_to_deg(two.alpha_design_wind), 1) + " deg"};
   if (lw.kind == LaunchWindLimit::Kind::beyond_range) wind.where += "; the limit is beyond 30 deg";
   v.checks.push_back(wind);
@@ -133,17 +147,18 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
           default:
             continue;  // not a flight output (thrust-to-weight, structure) or judged below
         }
-        v.checks.push_back({s6, q.text(), value, q.limit, q.unit, q.met(value), true, at});
+        v.checks.push_back(check(s6, q, value, at));
       }
       // The wind the 6DOF flew: a requirement when it is within the required launch wind.
       const bool required = r.min_launch_wind && six->crosswind <= *r.min_launch_wind + 1e-9;
-      v.checks.push_back({s6,
-                          "static margin at rail exit in the flown wind >= " +
-                              fixed(r.launch_wind_margin, 3) + " cal",
-                          f.static_margin_rail_exit, r.launch_wind_margin, "cal",
-                          f.static_margin_rail_exit >= r.launch_wind_margin - 1e-6, required,
-                          "cross wind " + fixed(six->crosswind, 1) + " m/s, alpha " +
-                              fixed(rad_to_deg(f.rail_exit_alpha), 1) + " deg"});
+      v.checks.push_back(
+          {s6,
+           "static margin at rail exit in the flown wind >= " + fixed(r.launch_wind_margin, 3) +
+               " cal",
+           f.static_margin_rail_exit, r.launch_wind_margin, "cal",
+           f.static_margin_rail_exit >= r.launch_wind_margin - 1e-6, required,
+           "cross wind " + fixed(d.value(six->crosswind, Quantity::speed), 1) + " " + speed_unit +
+               ", alpha " + fixed(rad_to_deg(f.rail_exit_alpha), 1) + " deg"});
       if (six->result.max_mach_beyond_tables > 0.0 || six->result.table_range_evaluations > 0) {
         v.checks.push_back({s6, "stays within its aerodynamic tables", NAN, NAN, "", false, false,
                             std::to_string(six->result.table_range_evaluations) +

@@ -16,9 +16,9 @@ namespace caliber {
 struct VerdictCheck {
   std::string stage;        ///< "2DOF optimum", "6DOF check", "Monte Carlo"
   std::string requirement;  ///< "static margin over the ascent >= 1 cal"
-  double value = 0.0;       ///< what the stage measured
+  double value = 0.0;       ///< what the stage measured, in `unit` (the verdict's Display)
   double limit = 0.0;
-  std::string unit;
+  std::string unit;  ///< "ft", "m/s", "cal", "%", ""
   bool pass = false;
   bool counted = true;  ///< false: reported for information, not a requirement
   std::string where;    ///< "at rail exit (t 0.48 s, Mach 0.07)", "" when it does not apply
@@ -59,9 +59,11 @@ struct SixDofCheck {
 };
 
 /// The verdict of a design from its 2DOF evaluation, the 6DOF check of the same design (none:
-/// not flown) and the Monte Carlo outcome (none: not requested).
+/// not flown) and the Monte Carlo outcome (none: not requested). Its text, values and limits
+/// are in `display`'s units.
 Verdict make_verdict(const DesignProblem& problem, const DesignEvaluation& two,
                      const std::optional<SixDofCheck>& six,
-                     const std::optional<MonteCarloOutcome>& mc);
+                     const std::optional<MonteCarloOutcome>& mc,
+                     const Display& display = Display());
 
 }  // namespace caliber

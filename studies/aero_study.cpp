@@ -358,31 +358,45 @@ FinSizingResult compute_fin_sizing(const ConfigSource& source,
   return r;
 }
 
-std::string format_fin_sizing_text(const FinSizingResult& r) {
+std::string format_fin_sizing_text(const FinSizingResult& r, const Display& d) {
+  using Q = Quantity;
+  // A value the file gave: as the stream prints it in SI, converted to 4 digits otherwise.
+  const auto given = [&](double si, Q q) {
+    std::ostringstream x;
+    if (d.si()) {
+      x << si;
+    } else {
+      x << fmt("%.4g", d.value(si, q));
+    }
+    return x.str() + " " + std::string(d.unit(q));
+  };
+  const auto len = [&](double si) { return d.number("%.4f", si, Q::length); };
+  const auto speed = [&](double si) { return d.with_unit("%.2f", si, Q::speed); };
+  const std::string m(d.unit(Q::length));
   std::ostringstream out;
   out << "caliber fins: " << r.design << " ("
-      << (r.clipped_delta ? "clipped-delta D" : "trapezoidal span") << " " << r.nominal_size
-      << " m)\n"
+      << (r.clipped_delta ? "clipped-delta D" : "trapezoidal span") << " "
+      << given(r.nominal_size, Q::length) << ")\n"
       << "  static margin at alpha 0: loaded " << fmt("%.2f", r.margin_loaded_03) << " cal, empty "
       << fmt("%.2f", r.margin_empty_03) << " cal (Mach 0.3); "
       << "at Mach 0.8 empty " << fmt("%.2f", r.margin_empty_08) << " cal\n"
-      << "  rail-exit speed " << fmt("%.2f", r.rail_exit_speed)
-      << " m/s: the largest 90-degree wind keeping SM >= " << r.lower << " cal at rail exit is "
-      << (r.max_wind_beyond ? "beyond " : "") << fmt("%.2f", r.max_wind) << " m/s"
+      << "  rail-exit speed " << speed(r.rail_exit_speed)
+      << ": the largest 90-degree wind keeping SM >= " << r.lower << " cal at rail exit is "
+      << (r.max_wind_beyond ? "beyond " : "") << speed(r.max_wind)
       << (r.max_wind_beyond ? " (30 deg of angle of attack, the end of the aerodynamic model's "
                               "range, where the search stops)"
                             : "")
-      << " (configured wind " << r.configured_wind << " m/s gives "
+      << " (configured wind " << given(r.configured_wind, Q::speed) << " gives "
       << fmt("%.2f", r.configured_rail_margin) << " cal)\n";
   if (std::isnan(r.size_min)) {
-    out << "  no fin size in ["
-        << fmt("%.4f", r.sizes.empty() ? r.nominal_size : r.sizes.front().first) << ", "
-        << fmt("%.4f", r.sizes.empty() ? r.nominal_size : r.sizes.back().first) << "] m keeps "
-        << r.lower << " <= SM <= " << r.upper << " over the ascent with the configured wind\n";
+    out << "  no fin size in [" << len(r.sizes.empty() ? r.nominal_size : r.sizes.front().first)
+        << ", " << len(r.sizes.empty() ? r.nominal_size : r.sizes.back().first) << "] " << m
+        << " keeps " << r.lower << " <= SM <= " << r.upper
+        << " over the ascent with the configured wind\n";
   } else {
     out << "  fin sizes keeping " << r.lower << " <= SM <= " << r.upper
-        << " over the ascent: " << fmt("%.4f", r.size_min) << " to " << fmt("%.4f", r.size_max)
-        << " m (sweep step " << fmt("%.4f", 1.5 * r.nominal_size / 40) << " m)\n";
+        << " over the ascent: " << len(r.size_min) << " to " << len(r.size_max) << " " << m
+        << " (sweep step " << len(1.5 * r.nominal_size / 40) << " " << m << ")\n";
   }
   return out.str();
 }
@@ -465,8 +479,9 @@ FinSizingResult run_fin_sizing(const ConfigSource& source, const std::vector<Ove
     write_text_file(dir / "fins.gp", fin_gnuplot_script(r));
     plotted = run_gnuplot(dir / "fins.gp");
   }
-  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(source.load(overrides)));
-  r.text = format_fin_sizing_text(r) + "wrote " + dir.string() +
+  const Config loaded = source.load(overrides);
+  write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(loaded));
+  r.text = format_fin_sizing_text(r, Display(loaded.units)) + "wrote " + dir.string() +
            "/{margin_alpha_mach,margin_wind_rail_exit,margin_fin_size}.csv" +
            (plotted ? " and .png" : "") + "\n";
   return r;

@@ -133,7 +133,8 @@ struct FinSizingResult {
 /// range that keeps the margin in the band over the ascent (text left empty).
 FinSizingResult compute_fin_sizing(const ConfigSource& source,
                                    const std::vector<Override>& overrides);
-std::string format_fin_sizing_text(const FinSizingResult& result);
+std::string format_fin_sizing_text(const FinSizingResult& result,
+                                   const Display& display = Display());
 std::string fin_alpha_mach_csv(const FinSizingResult& result);
 std::string fin_wind_csv(const FinSizingResult& result);
 std::string fin_size_csv(const FinSizingResult& result);

@@ -209,8 +209,9 @@ CatalogStudy compute_catalog_study(const Config& design, int threads) {
     const double bound = apogee_bound(design, c.motor);
     if (bound < lowest) {
       // Not worth an optimization: no design of the search reaches the band with it.
-      c.unreachable = "cannot reach the apogee band: at most " + f("%.0f", bound) +
-                      " m without drag (energy bound at the lightest empty mass)";
+      c.unreachable = "cannot reach the apogee band: at most " +
+                      Display(design.units).with_unit("%.0f", bound, Quantity::length) +
+                      " without drag (energy bound at the lightest empty mass)";
       c.violation = (lowest - bound) / design.requirements.apogee_tolerance;
       c.failed = 1;
     } else {
@@ -241,7 +242,9 @@ CatalogStudy compute_catalog_study(const Config& design, int threads) {
   return s;
 }
 
-std::string format_catalog_text(const CatalogStudy& s) {
+std::string format_catalog_text(const CatalogStudy& s, const Display& d) {
+  using Q = Quantity;
+  const auto v = [&](const char* format, double x, Q q) { return d.number(format, x, q); };
   std::ostringstream out;
   const long unreachable =
       std::count_if(s.ranked.begin(), s.ranked.end(),
@@ -259,8 +262,11 @@ std::string format_catalog_text(const CatalogStudy& s) {
     out << "  " << s.skipped.size() << " catalog file(s) skipped:\n";
     for (const SkippedFile& k : s.skipped) out << "    " << k.message << "\n";
   }
-  out << "\n  rank  motor              maker      dia mm  impulse N s  burn s  empty kg  fin D m"
-         "  apogee m   SM min    SM max  liftoff kg  6DOF apogee m  verdict\n";
+  // Motor diameters stay in mm in both systems: the size classes motors are sold by.
+  out << (d.si() ? "\n  rank  motor              maker      dia mm  impulse N s  burn s  empty kg  "
+                   "fin D m  apogee m   SM min    SM max  liftoff kg  6DOF apogee m  verdict\n"
+                 : "\n  rank  motor              maker     dia mm impulse lbf s  burn s  empty lb "
+                   "fin D ft apogee ft   SM min    SM max  liftoff lb 6DOF apogee ft  verdict\n");
   int rank = 0;
   for (const CatalogCandidate& c : s.ranked) {
     ++rank;
@@ -270,7 +276,7 @@ std::string format_catalog_text(const CatalogStudy& s) {
     std::string maker = c.motor.manufacturer;
     maker.resize(std::max<std::size_t>(maker.size(), 9), ' ');
     out << name << "  " << maker << f("%7.1f", c.motor.diameter * 1e3)
-        << f("%13.0f", c.motor.total_impulse) << f("%8.2f", c.motor.burn_time);
+        << v("%13.0f", c.motor.total_impulse, Q::impulse) << f("%8.2f", c.motor.burn_time);
     if (!c.error.empty()) {
       out << "  could not be optimized: " << c.error << "\n";
       continue;
@@ -280,11 +286,12 @@ std::string format_catalog_text(const CatalogStudy& s) {
       continue;
     }
     const DesignEvaluation& e = c.study.two;
-    out << f("%10.2f", e.point.empty_mass) << f("%9.4f", e.point.fin_size)
-        << f("%10.1f", e.flight.apogee) << f("%9.2f", e.margins.min.margin)
-        << f("%10.2f", e.margins.max.margin) << f("%12.2f", e.liftoff_mass)
-        << (std::isnan(c.apogee_6dof) ? std::string(15, ' ') : f("%15.1f", c.apogee_6dof)) << "  "
-        << verdict(c) << "\n";
+    out << v("%10.2f", e.point.empty_mass, Q::mass) << v("%9.4f", e.point.fin_size, Q::length)
+        << v("%10.1f", e.flight.apogee, Q::length) << f("%9.2f", e.margins.min.margin)
+        << f("%10.2f", e.margins.max.margin) << v("%12.2f", e.liftoff_mass, Q::mass)
+        << (std::isnan(c.apogee_6dof) ? std::string(15, ' ')
+                                      : v("%15.1f", c.apogee_6dof, Q::length))
+        << "  " << verdict(c) << "\n";
   }
   if (!s.unfit.empty()) {
     out << "\n  " << s.unfit.size() << " matching motor(s) do not fit:\n";
@@ -376,17 +383,20 @@ std::vector<CatalogMotor> closest_catalog_motors(const std::vector<CatalogMotor>
   return out;
 }
 
-std::string closest_catalog_motors_text(double total_impulse, double burn_time) {
+std::string closest_catalog_motors_text(double total_impulse, double burn_time, const Display& d) {
   try {
     const MotorCatalog catalog = load_motor_catalog({shipped_motor_catalog()});
     std::ostringstream out;
-    out << "catalog motors closest to " << f("%.0f", total_impulse) << " N s in "
-        << f("%.2f", burn_time) << " s (shipped catalog; choose one with motor.catalog):\n";
+    out << "catalog motors closest to " << d.with_unit("%.0f", total_impulse, Quantity::impulse)
+        << " in " << f("%.2f", burn_time)
+        << " s (shipped catalog; choose one with motor.catalog):\n";
     for (const CatalogMotor& m :
          closest_catalog_motors(catalog.motors, total_impulse, burn_time, 3)) {
+      // Diameters stay in mm in both systems: the size classes motors are sold by (98 mm).
       out << "  " << m.designation << " (" << m.manufacturer << ", " << f("%.0f", m.diameter * 1e3)
-          << " mm): " << f("%.0f", m.total_impulse) << " N s in " << f("%.2f", m.burn_time)
-          << " s, " << f("%.2f", m.total_mass) << " kg\n";
+          << " mm): " << d.with_unit("%.0f", m.total_impulse, Quantity::impulse) << " in "
+          << f("%.2f", m.burn_time) << " s, " << d.with_unit("%.2f", m.total_mass, Quantity::mass)
+          << "\n";
     }
     return out.str();
   } catch (const InputError&) {

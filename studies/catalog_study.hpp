@@ -60,7 +60,7 @@ std::string motor_fit_problem(const Config& design, const MotorCatalogConfig& se
 CatalogStudy compute_catalog_study(const Config& design, int threads);
 
 /// The ranked table and what was left out, as printed.
-std::string format_catalog_text(const CatalogStudy& study);
+std::string format_catalog_text(const CatalogStudy& study, const Display& display = Display());
 /// catalog_ranking.csv: one row per fitted motor in rank order, SI units in the header.
 std::string catalog_ranking_csv(const CatalogStudy& study);
 /// Runs the search, writes DIR/catalog_ranking.csv and returns the study.
@@ -73,6 +73,7 @@ std::vector<CatalogMotor> closest_catalog_motors(const std::vector<CatalogMotor>
                                                  std::size_t count);
 /// "closest catalog motors to 7848 N s and 4.60 s: ..." for the optimize report, or empty when
 /// the shipped catalog is not found.
-std::string closest_catalog_motors_text(double total_impulse, double burn_time);
+std::string closest_catalog_motors_text(double total_impulse, double burn_time,
+                                        const Display& display = Display());
 
 }  // namespace caliber

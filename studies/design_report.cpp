@@ -255,10 +255,14 @@ std::string profile_svg(const Config& c, const SemiEmpiricalAero& aero,
       << "\"/><text x=\"" << tx << "\" y=\"" << ty << "\" text-anchor=\"middle\" fill=\"" << m.color
       << "\">" << m.label << "</text>\n";
   }
-  s << "<text x=\"30\" y=\"" << h - 8 << "\">length " << c.rocket.length << " m, diameter "
-    << c.rocket.diameter << " m, " << f.count << " fins: root " << fixed("%.3f", f.root_chord)
-    << ", tip " << fixed("%.3f", f.tip_chord) << ", span " << fixed("%.3f", f.span)
-    << " m</text>\n</svg>\n";
+  const Display d(c.units);
+  const auto len = [&](double x) { return d.number("%.3f", x, Quantity::length); };
+  const std::string u(d.unit(Quantity::length));
+  // SI keeps the lengths as given (the shortest exact text).
+  s << "<text x=\"30\" y=\"" << h - 8 << "\">length " << d.given(c.rocket.length, Quantity::length)
+    << " " << u << ", diameter " << d.given(c.rocket.diameter, Quantity::length) << " " << u << ", "
+    << f.count << " fins: root " << len(f.root_chord) << ", tip " << len(f.tip_chord) << ", span "
+    << len(f.span) << " " << u << "</text>\n</svg>\n";
   return s.str();
 }
 
@@ -268,10 +272,12 @@ std::string rocket_profile_svg(const Config& c) {
   const SemiEmpiricalAero aero = aero_model(c);
   const double loaded = c.mass_model().loaded().cg, empty = c.mass_model().empty().cg;
   const double xcp = aero.x_cp(0.0, 0.3);
+  const Display disp(c.units);
+  const auto at = [&](double x) { return disp.with_unit("%.3f", x, Quantity::length); };
   return profile_svg(c, aero,
-                     {{loaded, "#c00", "CG loaded " + fixed("%.3f", loaded) + " m", -2},
-                      {empty, "#e70", "CG empty " + fixed("%.3f", empty) + " m", -1},
-                      {xcp, "#06a", "CP " + fixed("%.3f", xcp) + " m (Mach 0.3)", 1}});
+                     {{loaded, "#c00", "CG loaded " + at(loaded), -2},
+                      {empty, "#e70", "CG empty " + at(empty), -1},
+                      {xcp, "#06a", "CP " + at(xcp) + " (Mach 0.3)", 1}});
 }
 
 std::string rocket_profile_svg(const Config& c, double liftoff_mach, double burnout_mach) {
@@ -279,18 +285,19 @@ std::string rocket_profile_svg(const Config& c, double liftoff_mach, double burn
   const double loaded = c.mass_model().loaded().cg, empty = c.mass_model().empty().cg;
   const double cp0 = aero.x_cp(0.0, liftoff_mach), cp1 = aero.x_cp(0.0, burnout_mach);
   const double d = c.rocket.diameter;
-  return profile_svg(
-      c, aero,
-      {{loaded, "#c00", "CG lift-off " + fixed("%.3f", loaded) + " m", -2},
-       {empty, "#e70", "CG burnout " + fixed("%.3f", empty) + " m", -1},
-       {cp0, "#06a",
-        "CP lift-off " + fixed("%.3f", cp0) + " m (Mach " + fixed("%.2f", liftoff_mach) +
-            "): margin " + fixed("%.2f", (cp0 - loaded) / d) + " cal",
-        1},
-       {cp1, "#609",
-        "CP burnout " + fixed("%.3f", cp1) + " m (Mach " + fixed("%.2f", burnout_mach) +
-            "): margin " + fixed("%.2f", (cp1 - empty) / d) + " cal",
-        2}});
+  const Display disp(c.units);
+  const auto at = [&](double x) { return disp.with_unit("%.3f", x, Quantity::length); };
+  return profile_svg(c, aero,
+                     {{loaded, "#c00", "CG lift-off " + at(loaded), -2},
+                      {empty, "#e70", "CG burnout " + at(empty), -1},
+                      {cp0, "#06a",
+                       "CP lift-off " + at(cp0) + " (Mach " + fixed("%.2f", liftoff_mach) +
+                           "): margin " + fixed("%.2f", (cp0 - loaded) / d) + " cal",
+                       1},
+                      {cp1, "#609",
+                       "CP burnout " + at(cp1) + " (Mach " + fixed("%.2f", burnout_mach) +
+                           "): margin " + fixed("%.2f", (cp1 - empty) / d) + " cal",
+                       2}});
 }
 
 namespace {
@@ -458,7 +465,7 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
                  reasons);
   report.heading("Requirements");
   report.table(requirements_table(job));
-  if (job.mc.samples > 0) report.table(mc_probability_table(job.mc));
+  if (job.mc.samples > 0) report.table(mc_probability_table(job.mc, Display(job.design.units)));
   report.heading("Design");
   if (job.liftoff_mach > 0.0) {
     report.svg(rocket_profile_svg(job.design, job.liftoff_mach, job.burnout_mach), "profile.svg",
@@ -484,7 +491,8 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
   if (!job.flight_error.empty()) {
     report.paragraph("The 6DOF flight of the design failed: " + job.flight_error);
   } else {
-    report.table(flight_comparison_table(job.flight_2dof, job.flight_6dof));
+    report.table(
+        flight_comparison_table(job.flight_2dof, job.flight_6dof, Display(job.design.units)));
     report.image("flight/static_margin.png",
                  "static margin over the 6DOF flight after rail exit, the required band shaded");
     report.image("flight/flight.png",
@@ -505,7 +513,7 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
     for (const auto& [why, count] : job.mc.failures)
       failed += "; " + std::to_string(count) + ": " + why;
     report.paragraph(failed + ".");
-    report.table(mc_statistics_table(job.mc));
+    report.table(mc_statistics_table(job.mc, Display(job.design.units)));
   }
   report.image("mc/dispersion.png", "apogee positions with 1, 2 and 3 sigma ellipses");
   for (int k = 0; k < kMcOutputCount; ++k) {
@@ -520,7 +528,11 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
   report.paragraph(
       "Every table above is also in the CSV files beside this report, with the gnuplot scripts "
       "that drew the plots; the resolved configuration is config.resolved.yaml and the design "
-      "design.yaml.");
+      "design.yaml." +
+      std::string(job.design.units == UnitSystem::si
+                      ? ""
+                      : " The tables and texts of this report are in imperial units; the CSV "
+                        "files, design.yaml and the plots' axes are in SI, each with its unit."));
   report.table(timing_table(job));
   report.write();
 }
@@ -553,7 +565,7 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
     const CatalogStudy catalog = timed("motor selection from the catalog", [&] {
       return run_catalog_study(c, threads, dir / "catalog");
     });
-    job.catalog_text = format_catalog_text(catalog);
+    job.catalog_text = format_catalog_text(catalog, Display(c.units));
     if (!catalog.best()) {
       DesignJobResult none;
       none.text = "caliber design: " + job.name + "\n" + job.catalog_text;
@@ -631,8 +643,10 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
       outcome.high = p.probability.high;
     }
   }
-  job.verdict = robust_two ? make_verdict(DesignProblem(c), *robust_two, robust_six, outcome)
-                           : make_verdict(DesignProblem(c), opt.two, opt.verification.six, outcome);
+  const Display display(c.units);
+  job.verdict =
+      robust_two ? make_verdict(DesignProblem(c), *robust_two, robust_six, outcome, display)
+                 : make_verdict(DesignProblem(c), opt.two, opt.verification.six, outcome, display);
   write_design_report(job, dir);
   DesignJobResult result;
   result.meets_requirements = job.verdict.meets_every_requirement;

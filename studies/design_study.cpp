@@ -42,27 +42,36 @@ DeriveStudy compute_derive_study(const Config& c, int ni, int nm) {
   return s;
 }
 
-std::string format_derive_text(const DeriveStudy& s) {
+std::string format_derive_text(const DeriveStudy& s, const Display& d) {
+  using Q = Quantity;
+  const auto v = [&](const char* format, double si, Q q) { return d.number(format, si, q); };
+  // A column's unit in brackets, padded to its width.
+  const auto col = [&](Q q, std::size_t width) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
+    std::string c("[");
+    return pad(c.append(d.unit(q)).append("]"), width);
+  };
   const RequirementsConfig& r = s.requirements;
   std::ostringstream out;
-  out << "caliber derive: " << s.design << ", apogee " << r.apogee << " +- " << r.apogee_tolerance
-      << " m above the site, fin size " << f("%.4f", s.fin_size) << " m, "
+  out << "caliber derive: " << s.design << ", apogee " << d.given(r.apogee, Q::length) << " +- "
+      << d.given(r.apogee_tolerance, Q::length) << " " << d.unit(Q::length)
+      << " above the site, fin size " << d.with_unit("%.4f", s.fin_size, Q::length) << ", "
       << (s.constant_thrust ? "constant thrust for " + f("%.2f", s.burn_time) + " s"
                             : "the curve " + s.motor_name + " scaled")
       << " (2DOF)\n"
       << "  total impulse   thrust      burn time   propellant   empty mass keeping the apogee "
          "in the band\n"
-      << "  [N s]           [N]         [s]         [kg]         [kg]   (* the bound, not the "
-         "band)\n";
+      << "  " << col(Q::impulse, 16) << col(Q::force, 12) << "[s]         " << col(Q::mass, 13)
+      << col(Q::mass, 7) << "(* the bound, not the band)\n";
   for (const ImpulseRequirement& q : s.impulses) {
     const MassInterval& iv = q.interval;
-    out << "  " << f("%-15.0f", q.impulse) << f("%-12.1f", q.thrust) << f("%-12.3f", q.burn_time)
-        << f("%-13.3f", q.propellant);
+    out << "  " << v("%-15.0f", q.impulse, Q::impulse) << v("%-12.1f", q.thrust, Q::force)
+        << f("%-12.3f", q.burn_time) << v("%-13.3f", q.propellant, Q::mass);
     if (std::isnan(iv.mass_min)) {
       out << "none: " << iv.note << "\n";
     } else {
-      out << f("%.3f", iv.mass_min) << (iv.min_clipped ? "*" : "") << " to "
-          << f("%.3f", iv.mass_max) << (iv.max_clipped ? "*" : "") << "\n";
+      out << v("%.3f", iv.mass_min, Q::mass) << (iv.min_clipped ? "*" : "") << " to "
+          << v("%.3f", iv.mass_max, Q::mass) << (iv.max_clipped ? "*" : "") << "\n";
     }
   }
   // The fin window over the grid (fins re-sized per point).
@@ -170,7 +179,7 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
     write_text_file(dir / "derive.gp", derive_gnuplot_script(s, marks));
     plotted = run_gnuplot(dir / "derive.gp");
   }
-  return format_derive_text(s) + "wrote " + dir.string() +
+  return format_derive_text(s, Display(c.units)) + "wrote " + dir.string() +
          "/requirement_map.csv, mass_intervals.csv" + (plotted ? ", requirement_map.png" : "") +
          "\n";
 }
@@ -385,7 +394,8 @@ OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) 
   s.design = problem.design_config(x);
   s.design.requirements = c.requirements;
   s.diagnosis = diagnose(c, s.solution, o.solver);
-  if (verify) s.verdict = make_verdict(asked, s.two, s.verification.six, std::nullopt);
+  if (verify)
+    s.verdict = make_verdict(asked, s.two, s.verification.six, std::nullopt, Display(c.units));
   s.feasible = true;
   for (const Requirement& q : s.checks) s.feasible = s.feasible && q.met(q.value(s.two));
   const std::vector<double> lo = problem.lower(), hi = problem.upper(), z = problem.scaled(x);
@@ -396,7 +406,11 @@ OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) 
   return s;
 }
 
-std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
+std::string format_optimize_text(const OptimizeStudy& s, bool stats, const Display& d) {
+  using Q = Quantity;
+  // A value in the display's units, and a unit with its leading space.
+  const auto v = [&](const char* format, double si, Q q) { return d.number(format, si, q); };
+  const auto u = [&](Q q) { return std::string(" ").append(d.unit(q)); };
   const OptimizationConfig& o = s.optimization;
   const SolverResult& sol = s.solution.result;
   const DesignEvaluation& e = s.evaluation;
@@ -426,23 +440,27 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
     return "the curve of " + motor_file + ", to be designed: scaled in " +
            (motor.scaling == MotorScaling::time ? "time" : "thrust");
   }() << "\n"
-      << "  total impulse        " << f("%10.1f", e.point.impulse) << " N s\n"
-      << "  average thrust       " << f("%10.1f", e.thrust) << " N\n"
+      << "  total impulse        " << v("%10.1f", e.point.impulse, Q::impulse) << u(Q::impulse)
+      << "\n"
+      << "  average thrust       " << v("%10.1f", e.thrust, Q::force) << u(Q::force) << "\n"
       << "  burn time            " << f("%10.3f", e.burn_time) << " s\n"
-      << "  propellant mass      " << f("%10.3f", e.propellant_mass) << " kg\n"
-      << "  empty mass           " << f("%10.3f", e.point.empty_mass) << " kg\n"
-      << "  lift-off mass        " << f("%10.3f", e.liftoff_mass) << " kg\n"
-      << "  CG loaded -> empty   " << f("%10.4f", e.cg_loaded) << " -> " << f("%.4f", e.cg_empty)
-      << " m\n"
-      << "  fin size D           " << f("%10.4f", e.point.fin_size) << " m (root "
-      << f("%.4f", fins.root_chord) << ", tip " << f("%.4f", fins.tip_chord) << ", span "
-      << f("%.4f", fins.span) << ", sweep length " << f("%.4f", fins.sweep_length) << " m, "
-      << fins.count << " fins" << (e.fin_mass > 0 ? ", " + f("%.3f", e.fin_mass) + " kg" : "")
+      << "  propellant mass      " << v("%10.3f", e.propellant_mass, Q::mass) << u(Q::mass) << "\n"
+      << "  empty mass           " << v("%10.3f", e.point.empty_mass, Q::mass) << u(Q::mass) << "\n"
+      << "  lift-off mass        " << v("%10.3f", e.liftoff_mass, Q::mass) << u(Q::mass) << "\n"
+      << "  CG loaded -> empty   " << v("%10.4f", e.cg_loaded, Q::length) << " -> "
+      << v("%.4f", e.cg_empty, Q::length) << u(Q::length) << "\n"
+      << "  fin size D           " << v("%10.4f", e.point.fin_size, Q::length) << u(Q::length)
+      << " (root " << v("%.4f", fins.root_chord, Q::length) << ", tip "
+      << v("%.4f", fins.tip_chord, Q::length) << ", span " << v("%.4f", fins.span, Q::length)
+      << ", sweep length " << v("%.4f", fins.sweep_length, Q::length) << u(Q::length) << ", "
+      << fins.count << " fins"
+      << (e.fin_mass > 0 ? ", " + d.with_unit("%.3f", e.fin_mass, Q::mass) : "")
       << ")\n\n2DOF flight at the design\n"
-      << "  apogee " << f("%.1f", e.flight.apogee) << " m, max speed "
-      << f("%.1f", e.flight.max_speed) << " m/s, max Mach " << f("%.3f", e.flight.max_mach)
-      << ", max acceleration " << f("%.1f", e.flight.max_acceleration) << " m/s^2, rail exit "
-      << f("%.2f", e.flight.rail_exit_speed) << " m/s, thrust-to-weight "
+      << "  apogee " << d.with_unit("%.1f", e.flight.apogee, Q::length) << ", max speed "
+      << d.with_unit("%.1f", e.flight.max_speed, Q::speed) << ", max Mach "
+      << f("%.3f", e.flight.max_mach) << ", max acceleration "
+      << d.with_unit("%.1f", e.flight.max_acceleration, Q::acceleration) << ", rail exit "
+      << d.with_unit("%.2f", e.flight.rail_exit_speed, Q::speed) << ", thrust-to-weight "
       << f("%.2f", e.thrust_to_weight) << "\n";
   // The margin and what it is made of.
   const MarginBudget& b = s.diagnosis.budget;
@@ -454,41 +472,45 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
       << (std::isnan(b.band_max) ? std::string("(none)") : f("%.3f", b.band_max))
       << "; the ascent spans " << f("%.3f", b.spread) << " = CG travel " << f("%.3f", b.cg_part)
       << " + Mach shift " << f("%.3f", b.mach_part) << " (whole burn: CG travels "
-      << f("%.3f", b.cg_travel) << " cal, " << f("%.1f", 1e3 * b.cg_travel_length) << " mm)\n"
-      << "  wind case: a " << f("%.1f", b.design_wind) << " m/s cross wind at rail exit (alpha "
-      << f("%.1f", rad_to_deg(b.alpha_design_wind)) << " deg) costs " << f("%.3f", b.wind_part)
-      << " cal: margin " << f("%.3f", e.sm_design_wind) << " cal\n"
+      << f("%.3f", b.cg_travel) << " cal, "
+      << d.short_length(d.si() ? "%.1f" : "%.2f", b.cg_travel_length) << ")\n"
+      << "  wind case: a " << d.with_unit("%.1f", b.design_wind, Q::speed)
+      << " cross wind at rail exit (alpha " << f("%.1f", rad_to_deg(b.alpha_design_wind))
+      << " deg) costs " << f("%.3f", b.wind_part) << " cal: margin " << f("%.3f", e.sm_design_wind)
+      << " cal\n"
       << "  launch-wind limit (margin at rail exit >= " << f("%.3f", lw.margin_required)
       << " cal): "
       << (lw.kind == LaunchWindLimit::Kind::none
               ? std::string("none, the margin is below it without wind")
               : (lw.kind == LaunchWindLimit::Kind::beyond_range ? "above " : "") +
-                    f("%.2f", lw.wind) + " m/s (alpha " + f("%.1f", rad_to_deg(lw.alpha)) + " deg)")
+                    d.with_unit("%.2f", lw.wind, Q::speed) + " (alpha " +
+                    f("%.1f", rad_to_deg(lw.alpha)) + " deg)")
       << (s.requirements.min_launch_wind
-              ? ", required " + f("%.2f", *s.requirements.min_launch_wind) + " m/s"
+              ? ", required " + d.with_unit("%.2f", *s.requirements.min_launch_wind, Q::speed)
               : std::string(", not required (requirements.min_launch_wind)"))
       << "\n";
   const FinWindow& w = s.diagnosis.fins;
   out << "  fin window at this impulse and empty mass: ";
   if (!w.empty) {
-    out << "D " << f("%.4f", w.lower) << (w.lower_clipped ? " (the bound)" : "") << " to "
-        << f("%.4f", w.upper) << (w.upper_clipped ? " (the bound)" : "") << " m";
+    out << "D " << v("%.4f", w.lower, Q::length) << (w.lower_clipped ? " (the bound)" : "")
+        << " to " << v("%.4f", w.upper, Q::length) << (w.upper_clipped ? " (the bound)" : "")
+        << u(Q::length);
   } else {
     out << "none";
   }
   out << (w.note.empty() ? "" : " (" + w.note + ")") << "\n\nrequirements\n";
   for (const Requirement& q : s.checks) {
-    const double v = q.value(s.two);
-    const bool ok = q.met(v);
+    const double x = q.value(s.two);
+    const bool ok = q.met(x);
     const double margin =
         q.sense == Requirement::Sense::target
-            ? q.scale - std::abs(v - q.limit)
-            : (q.sense == Requirement::Sense::at_least ? v - q.limit : q.limit - v);
+            ? q.scale - std::abs(x - q.limit)
+            : (q.sense == Requirement::Sense::at_least ? x - q.limit : q.limit - x);
     const bool active =
         q.sense != Requirement::Sense::target && std::abs(margin) <= 1e-3 * std::max(1.0, q.scale);
-    out << "  " << pad(q.text(), 52) << f("%12.3f", v) << " " << pad(q.unit, 5) << " margin "
-        << f("%9.3f", margin) << "  " << (ok ? "pass" : "FAIL") << (active ? ", active" : "")
-        << "\n";
+    out << "  " << pad(q.text(d), 52) << f("%12.3f", d.value(x, q.quantity)) << " "
+        << pad(q.shown_unit(d), 5) << " margin " << f("%9.3f", d.value(margin, q.quantity)) << "  "
+        << (ok ? "pass" : "FAIL") << (active ? ", active" : "") << "\n";
   }
   if (!s.at_bounds.empty()) {
     out << "  active bounds:";
@@ -505,13 +527,16 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats) {
     for (const Relaxation& r : s.diagnosis.relaxations) out << "  " << r.text << "\n";
   }
   if (!s.verification.steps.empty()) {
+    const std::string m = std::string("[").append(d.unit(Q::length)).append("]");
     out << "\n6DOF verification (2DOF target and band corrected by the 6DOF's differences)\n"
-        << "  iteration  2DOF target [m]  2DOF band [cal]  2DOF apogee [m]  6DOF apogee [m]\n";
-    for (const VerificationStep& v : s.verification.steps) {
-      out << "  " << f("%-9.0f", v.iteration) << f("%17.1f", v.target_2dof) << "  "
-          << f("%6.4f", v.margin_min_2dof) << "-"
-          << (v.margin_max_2dof ? f("%6.4f", *v.margin_max_2dof) : std::string("none  "))
-          << f("%17.1f", v.apogee_2dof) << f("%17.1f", v.apogee_6dof) << "\n";
+        << "  iteration  2DOF target " << m << "  2DOF band [cal]  2DOF apogee " << m
+        << "  6DOF apogee " << m << "\n";
+    for (const VerificationStep& step : s.verification.steps) {
+      out << "  " << f("%-9.0f", step.iteration) << v("%17.1f", step.target_2dof, Q::length) << "  "
+          << f("%6.4f", step.margin_min_2dof) << "-"
+          << (step.margin_max_2dof ? f("%6.4f", *step.margin_max_2dof) : std::string("none  "))
+          << v("%17.1f", step.apogee_2dof, Q::length) << v("%17.1f", step.apogee_6dof, Q::length)
+          << "\n";
     }
   }
   if (s.verdict) {
@@ -541,12 +566,13 @@ OptimizeOutcome run_optimize_study(const Config& c, bool verify, bool stats,
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(c));
   outcome.feasible = outcome.study.feasible;
   // A motor to be designed: what a team could buy instead.
-  const std::string closest = c.motor_spec.designable()
-                                  ? closest_catalog_motors_text(outcome.study.two.point.impulse,
-                                                                outcome.study.two.burn_time) +
-                                        "\n"
-                                  : "";
-  outcome.text = format_optimize_text(outcome.study, stats) + closest + "wrote " +
+  const std::string closest =
+      c.motor_spec.designable()
+          ? closest_catalog_motors_text(outcome.study.two.point.impulse,
+                                        outcome.study.two.burn_time, Display(c.units)) +
+                "\n"
+          : "";
+  outcome.text = format_optimize_text(outcome.study, stats, Display(c.units)) + closest + "wrote " +
                  (dir / "design.yaml").string() + " (takes caliber sim and caliber mc)" +
                  (outcome.study.robust ? ", nominal_design.yaml and robust.json" : "") + "\n";
   return outcome;

@@ -43,7 +43,7 @@ struct DeriveStudy {
 /// thrust keeps its burn time, a curve with scaling thrust keeps its burn time, with scaling
 /// time its thrust), so the printed thrust is the thrust that was flown.
 DeriveStudy compute_derive_study(const Config& config, int impulse_points, int mass_points);
-std::string format_derive_text(const DeriveStudy& study);
+std::string format_derive_text(const DeriveStudy& study, const Display& display = Display());
 /// requirement_map.csv: impulse x empty mass blocks (a blank line between impulses), with the
 /// margins over the ascent, the fin-size window and the margins with the fins re-sized.
 std::string requirement_map_csv(const DeriveStudy& study);
@@ -127,7 +127,9 @@ struct OptimizeStudy {
 /// and the robust design searched from it (compute_robust_comparison) on `threads` threads.
 OptimizeStudy compute_optimize_study(const Config& config, bool verify, int threads = 0);
 /// The printed report (design, flight, margin budget, requirements, diagnosis, verification).
-std::string format_optimize_text(const OptimizeStudy& study, bool stats);
+/// The printed result, values in `display`'s units (the verdict's in the units it was made in).
+std::string format_optimize_text(const OptimizeStudy& study, bool stats,
+                                 const Display& display = Display());
 
 /// Result of `caliber optimize`: the exit code's feasibility, the printed text, and the study
 /// (the design job's verdict needs its 2DOF evaluation and 6DOF check).

@@ -177,9 +177,13 @@ std::vector<std::string> design_verdict_reasons(const DesignJob& job) {
   if (job.flight_error.empty() && job.flight_6dof.flight.apogee != 0.0) {
     const RequirementsConfig& r = job.design.requirements;
     const double miss = job.flight_6dof.flight.apogee - r.apogee;
-    reasons.push_back("6DOF apogee " + fixed("%.1f", job.flight_6dof.flight.apogee) + " m, " +
-                      fixed("%+.1f", miss) + " m from the " + fixed("%.1f", r.apogee) +
-                      " m target (band +- " + fixed("%.1f", r.apogee_tolerance) + " m): " +
+    const Display d(job.design.units);
+    const auto len = [&](const char* format, double x) {
+      return d.with_unit(format, x, Quantity::length);
+    };
+    reasons.push_back("6DOF apogee " + len("%.1f", job.flight_6dof.flight.apogee) + ", " +
+                      len("%+.1f", miss) + " from the " + len("%.1f", r.apogee) +
+                      " target (band +- " + len("%.1f", r.apogee_tolerance) + "): " +
                       (std::abs(miss) <= r.apogee_tolerance ? "inside" : "OUTSIDE") + " the band.");
   }
   if (!job.at_bounds.empty()) {
@@ -226,60 +230,79 @@ ReportTable design_variables_table(const DesignJob& job) {
     }
     return std::string("free");
   };
+  const Display d(job.design.units);
+  using Q = Quantity;
+  const auto row = [&](const char* name, const char* format, double x, Q q, std::string how) {
+    return std::vector<std::string>{name, d.number(format, x, q), std::string(d.unit(q)),
+                                    std::move(how)};
+  };
   ReportTable t;
   t.id = "design-variables";
   t.header = {"quantity", "value", "unit", "optimizer"};
-  t.rows = {{"total impulse", fixed("%.1f", e.point.impulse), "N s", note("impulse")},
-            {"average thrust", fixed("%.1f", e.thrust), "N", "from the motor"},
-            {"burn time", fixed("%.3f", e.burn_time), "s", "from the motor"},
-            {"propellant mass", fixed("%.3f", e.propellant_mass), "kg", "from the motor"},
-            {"empty mass", fixed("%.3f", e.point.empty_mass), "kg", note("empty_mass")},
-            {"lift-off mass", fixed("%.3f", e.liftoff_mass), "kg", "empty + propellant"},
-            {"fin size D", fixed("%.4f", e.point.fin_size), "m", note("fin_size")},
-            {"fin root chord", fixed("%.4f", fins.root_chord), "m", "from D"},
-            {"fin tip chord", fixed("%.4f", fins.tip_chord), "m", "from D"},
-            {"fin span", fixed("%.4f", fins.span), "m", "from D"},
-            {"fin sweep length", fixed("%.4f", fins.sweep_length), "m", "from D"},
+  t.rows = {row("total impulse", "%.1f", e.point.impulse, Q::impulse, note("impulse")),
+            row("average thrust", "%.1f", e.thrust, Q::force, "from the motor"),
+            row("burn time", "%.3f", e.burn_time, Q::time, "from the motor"),
+            row("propellant mass", "%.3f", e.propellant_mass, Q::mass, "from the motor"),
+            row("empty mass", "%.3f", e.point.empty_mass, Q::mass, note("empty_mass")),
+            row("lift-off mass", "%.3f", e.liftoff_mass, Q::mass, "empty + propellant"),
+            row("fin size D", "%.4f", e.point.fin_size, Q::length, note("fin_size")),
+            row("fin root chord", "%.4f", fins.root_chord, Q::length, "from D"),
+            row("fin tip chord", "%.4f", fins.tip_chord, Q::length, "from D"),
+            row("fin span", "%.4f", fins.span, Q::length, "from D"),
+            row("fin sweep length", "%.4f", fins.sweep_length, Q::length, "from D"),
             {"fin count", std::to_string(fins.count), "", "fixed"}};
   return t;
 }
 
-ReportTable flight_comparison_table(const FlightResult& a, const Flight6DResult& six) {
+ReportTable flight_comparison_table(const FlightResult& a, const Flight6DResult& six,
+                                    const Display& d) {
   const FlightResult& b = six.flight;
   ReportTable t;
   t.id = "flight-comparison";
   t.header = {"quantity", "2DOF", "6DOF", "6DOF - 2DOF"};
+  using Q = Quantity;
   const struct {
     const char* name;
+    Q q;
     double x, y;
-  } rows[] = {
-      {"apogee [m]", a.apogee, b.apogee},
-      {"time to apogee [s]", a.apogee_time, b.apogee_time},
-      {"downrange at apogee [m]", a.apogee_downrange, b.apogee_downrange},
-      {"max speed [m/s]", a.max_speed, b.max_speed},
-      {"max Mach", a.max_mach, b.max_mach},
-      {"max acceleration [m/s^2]", a.max_acceleration, b.max_acceleration},
-      {"rail-exit speed [m/s]", a.rail_exit_speed, b.rail_exit_speed},
-      {"speed at apogee [m/s]", a.apogee_speed, b.apogee_speed},
-      {"static margin at rail exit [cal]", a.static_margin_rail_exit, b.static_margin_rail_exit},
-      {"static margin at burnout [cal]", a.static_margin_burnout, b.static_margin_burnout}};
+  } rows[] = {{"apogee", Q::length, a.apogee, b.apogee},
+              {"time to apogee", Q::time, a.apogee_time, b.apogee_time},
+              {"downrange at apogee", Q::length, a.apogee_downrange, b.apogee_downrange},
+              {"max speed", Q::speed, a.max_speed, b.max_speed},
+              {"max Mach", Q::dimensionless, a.max_mach, b.max_mach},
+              {"max acceleration", Q::acceleration, a.max_acceleration, b.max_acceleration},
+              {"rail-exit speed", Q::speed, a.rail_exit_speed, b.rail_exit_speed},
+              {"speed at apogee", Q::speed, a.apogee_speed, b.apogee_speed},
+              {"static margin at rail exit [cal]", Q::dimensionless, a.static_margin_rail_exit,
+               b.static_margin_rail_exit},
+              {"static margin at burnout [cal]", Q::dimensionless, a.static_margin_burnout,
+               b.static_margin_burnout}};
+  // "apogee [ft]": the unit in the row's name.
+  const auto name = [&](const char* n, Q q) {
+    std::string s(n);
+    return d.unit(q).empty() ? s : s.append(" [").append(d.unit(q)).append("]");
+  };
   for (const auto& r : rows) {
-    t.rows.push_back({r.name, fixed("%.3f", r.x), fixed("%.3f", r.y), fixed("%+.3f", r.y - r.x)});
+    const double x = d.value(r.x, r.q), y = d.value(r.y, r.q);
+    t.rows.push_back(
+        {name(r.name, r.q), fixed("%.3f", x), fixed("%.3f", y), fixed("%+.3f", y - x)});
   }
-  t.rows.push_back({"cross-range at apogee [m]", "-", fixed("%.3f", six.apogee_crossrange), "-"});
+  t.rows.push_back({name("cross-range at apogee", Q::length), "-",
+                    d.number("%.3f", six.apogee_crossrange, Q::length), "-"});
   t.rows.push_back(
       {"max angle of attack [deg]", "-", fixed("%.3f", rad_to_deg(six.max_alpha)), "-"});
   return t;
 }
 
-ReportTable mc_probability_table(const McSummary& m) {
+ReportTable mc_probability_table(const McSummary& m, const Display& display) {
   ReportTable t;
   t.id = "mc-probabilities";
   t.header = {"requirement", "met in", "probability", "95 % Wilson interval"};
   t.caption = "Monte Carlo robustness check, " + std::to_string(m.samples) +
               " samples: failed samples count as not met";
   for (const RequirementProbability& p : m.probabilities) {
-    t.rows.push_back({p.name, std::to_string(p.met) + " of " + std::to_string(m.samples),
+    t.rows.push_back({shown_name(p, display),
+                      std::to_string(p.met) + " of " + std::to_string(m.samples),
                       fixed("%.2f %%", 100 * p.probability.estimate),
                       fixed("%.2f", 100 * p.probability.low) + " to " +
                           fixed("%.2f %%", 100 * p.probability.high)});
@@ -287,7 +310,7 @@ ReportTable mc_probability_table(const McSummary& m) {
   return t;
 }
 
-ReportTable mc_statistics_table(const McSummary& m) {
+ReportTable mc_statistics_table(const McSummary& m, const Display& display) {
   ReportTable t;
   t.id = "mc-statistics";
   t.header = {"output", "unit", "mean", "sd", "min", "1 %", "50 %", "99 %", "max"};
@@ -295,9 +318,11 @@ ReportTable mc_statistics_table(const McSummary& m) {
   for (int k = 0; k < kMcOutputCount; ++k) {
     const McOutputInfo& info = mc_outputs()[k];
     const OutputStatistics& s = m.statistics[static_cast<std::size_t>(k)];
-    std::vector<std::string> row{info.label, info.unit};
-    for (double v : {s.mean, s.sd, s.min, s.p1, s.p50, s.p99, s.max})
+    std::vector<std::string> row{info.label, mc_output_unit(info, display)};
+    for (double v : {s.mean, s.sd, s.min, s.p1, s.p50, s.p99, s.max}) {
+      v = display.value(v, mc_output_quantity(info));
       row.push_back(fixed(std::abs(v) >= 1000 ? "%.1f" : "%.3f", v));
+    }
     t.rows.push_back(std::move(row));
   }
   return t;

@@ -62,11 +62,12 @@ ReportTable requirements_table(const DesignJob& job);
 /// id "design-variables": the motor, masses and fins of the design.
 ReportTable design_variables_table(const DesignJob& job);
 /// id "flight-comparison": the 2DOF and 6DOF flights of the design side by side.
-ReportTable flight_comparison_table(const FlightResult& two_dof, const Flight6DResult& six_dof);
+ReportTable flight_comparison_table(const FlightResult& two_dof, const Flight6DResult& six_dof,
+                                    const Display& display = Display());
 /// id "mc-probabilities": each requirement's probability over the samples.
-ReportTable mc_probability_table(const McSummary& summary);
+ReportTable mc_probability_table(const McSummary& summary, const Display& display = Display());
 /// id "mc-statistics": mean, spread and percentiles per output.
-ReportTable mc_statistics_table(const McSummary& summary);
+ReportTable mc_statistics_table(const McSummary& summary, const Display& display = Display());
 /// id "timings": the stages and the time each took.
 ReportTable timing_table(const DesignJob& job);
 

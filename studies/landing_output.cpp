@@ -55,16 +55,21 @@ std::string descent_csv(const std::vector<DescentSample>& track) {
   return out.take();
 }
 
-std::string data_range_notes(double above_atmosphere_data, double above_wind_data) {
+std::string data_range_notes(double above_atmosphere_data, double above_wind_data,
+                             const Display& display) {
+  const auto height = [&](double x) {
+    return format_number(std::round(display.value(x, Quantity::length))) + " " +
+           std::string(display.unit(Quantity::length));
+  };
   std::ostringstream out;
   if (above_atmosphere_data > 0.0) {
-    out << "note: the apogee lies " << format_number(std::round(above_atmosphere_data))
-        << " m above the top of the measured atmosphere (the air there continues with the ISA "
+    out << "note: the apogee lies " << height(above_atmosphere_data)
+        << " above the top of the measured atmosphere (the air there continues with the ISA "
            "lapse rates)\n";
   }
   if (above_wind_data > 0.0) {
-    out << "note: the apogee lies " << format_number(std::round(above_wind_data))
-        << " m above the top of the wind profile (its last wind is held there)\n";
+    out << "note: the apogee lies " << height(above_wind_data)
+        << " above the top of the wind profile (its last wind is held there)\n";
   }
   return out.str();
 }

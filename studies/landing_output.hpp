@@ -22,7 +22,8 @@ std::vector<OutputRow> descent_rows(const DescentResult& d, const Config& design
 std::string descent_csv(const std::vector<DescentSample>& track);
 
 /// Notes for a flight that went beyond its measured data (empty when it did not).
-std::string data_range_notes(double above_atmosphere_data, double above_wind_data);
+std::string data_range_notes(double above_atmosphere_data, double above_wind_data,
+                             const Display& display = Display());
 
 /// The design's site on the Earth: site.latitude, longitude, altitude and rail.azimuth.
 /// Throws InputError naming the missing keys when the design has no position.

@@ -563,7 +563,7 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
     m.statistics[static_cast<std::size_t>(k)] = outputs[static_cast<std::size_t>(k)].result();
   }
   const auto add = [&](const std::string& name, long n) {
-    m.probabilities.push_back({name, n, wilson_interval(n, m.samples)});
+    m.probabilities.push_back({name, n, wilson_interval(n, m.samples), std::nullopt});
   };
   // The rail-exit speed only when a minimum is configured (requirements.min_rail_exit_speed).
   for (std::size_t i = 0; i < graded.size(); ++i) add(graded.name(i), met[i]);
@@ -571,9 +571,8 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
   // Flights to landing: P(landing within the radius of the site), a failed sample or one that
   // did not land counting as outside, as for the others.
   if (req.landing_radius && landed > 0) {
-    m.probabilities.push_back(
-        {"landing within " + format_number(*req.landing_radius) + " m of the site", within,
-         wilson_interval(within, m.samples)});
+    m.probabilities.push_back({landing_requirement_name(*req.landing_radius, Display()), within,
+                               wilson_interval(within, m.samples), *req.landing_radius});
   }
   const auto covariance = [](const std::array<ExactSum, 3>& c, long n) {
     Eigen::Matrix2d cov;
@@ -674,7 +673,29 @@ std::string histogram_caption(const Histogram& h) {
   return c;
 }
 
-std::string format_mc_text(const McSummary& m) {
+Quantity mc_output_quantity(const McOutputInfo& info) {
+  const std::string_view u = info.unit;
+  if (u == "m") return Quantity::length;
+  if (u == "m/s") return Quantity::speed;
+  if (u == "m/s^2") return Quantity::acceleration;
+  return Quantity::dimensionless;  // s, cal, deg: the same in both systems
+}
+
+std::string mc_output_unit(const McOutputInfo& info, const Display& display) {
+  const Quantity q = mc_output_quantity(info);
+  return q == Quantity::dimensionless ? info.unit : std::string(display.unit(q));
+}
+
+std::string landing_requirement_name(double radius, const Display& display) {
+  return "landing within " + display.given(radius, Quantity::length) + " " +
+         std::string(display.unit(Quantity::length)) + " of the site";
+}
+
+std::string shown_name(const RequirementProbability& p, const Display& display) {
+  return p.landing_radius ? landing_requirement_name(*p.landing_radius, display) : p.name;
+}
+
+std::string format_mc_text(const McSummary& m, const Display& display) {
   const MonteCarloConfig& study = m.study;
   std::ostringstream out;
   out << "caliber mc: " << m.design << ", study " << study.name << ", " << m.samples << " samples ("
@@ -693,14 +714,17 @@ std::string format_mc_text(const McSummary& m) {
   }
   out << "  varied:";
   for (const UncertainParameter& p : study.parameters) {
-    const double k = p.unit.empty() ? 1.0 : unit_factor(p.unit, p.quantity);
+    // The study's unit in SI, the display's otherwise (angles stay degrees in both).
+    const std::string unit =
+        display.si() || p.unit.empty() ? p.unit : std::string(display.unit(p.quantity));
+    const double k = unit.empty() ? 1.0 : unit_factor(unit, p.quantity);
     out << " " << p.path << " " << (p.distribution.mean_is_nominal ? "nominal +- " : "");
     if (p.distribution.sd_is_relative) {
       // b is a fraction of the mean, not an sd in the unit (resolved when a sample is drawn).
       out << "N(0, " << format_number(100.0 * p.distribution.b) << " % of "
           << (p.distribution.mean_is_nominal ? "nominal" : "the mean") << ");";
     } else {
-      out << p.distribution.describe(k, p.unit) << ";";
+      out << p.distribution.describe(k, unit) << ";";
     }
   }
   if (study.aero_error)
@@ -713,10 +737,11 @@ std::string format_mc_text(const McSummary& m) {
     const McOutputInfo& info = mc_outputs()[k];
     // The landing's rows only for studies flown to landing.
     if (k >= kFirstLandingOutput && m.statistics[static_cast<std::size_t>(k)].count == 0) continue;
-    std::string label = std::string(info.label) + " [" + info.unit + "]";
+    std::string label = std::string(info.label) + " [" + mc_output_unit(info, display) + "]";
     label.resize(std::max<std::size_t>(label.size(), 30), ' ');
     out << "  " << label;
     for (double v : statistic_values(m.statistics[static_cast<std::size_t>(k)])) {
+      v = display.value(v, mc_output_quantity(info));
       out << fixed(std::abs(v) >= 1000 ? "%10.1f" : "%10.3f", v);
     }
     out << "\n";
@@ -724,7 +749,7 @@ std::string format_mc_text(const McSummary& m) {
   out << "\n  probability of meeting the requirements (failed samples count as not met; 95 % "
          "Wilson interval)\n";
   for (const RequirementProbability& p : m.probabilities) {
-    std::string name = p.name;
+    std::string name = shown_name(p, display);
     name.resize(48, ' ');
     const Probability& w = p.probability;
     out << "  " << name << fixed("%7.2f %%", 100 * w.estimate) << "  ["
@@ -732,14 +757,13 @@ std::string format_mc_text(const McSummary& m) {
   }
   if (m.landing) {
     const LandingDispersion& d = *m.landing;
-    out << "\n  landing dispersion (" << d.count << " samples): mean point "
-        << fixed("%.1f", d.mean.x()) << " m downrange, " << fixed("%.1f", d.mean.y())
-        << " m cross-range\n";
+    const auto len = [&](double x) { return display.with_unit("%.1f", x, Quantity::length); };
+    out << "\n  landing dispersion (" << d.count << " samples): mean point " << len(d.mean.x())
+        << " downrange, " << len(d.mean.y()) << " cross-range\n";
     for (const DispersionEllipse& e : d.ellipses) {
       out << "  " << fixed("%2.0f", 100 * e.probability) << " % ellipse: semi-axes "
-          << fixed("%.1f", e.semi_major) << " m x " << fixed("%.1f", e.semi_minor)
-          << " m, major axis " << fixed("%+.1f", rad_to_deg(e.orientation))
-          << " deg from downrange toward the right\n";
+          << len(e.semi_major) << " x " << len(e.semi_minor) << ", major axis "
+          << fixed("%+.1f", rad_to_deg(e.orientation)) << " deg from downrange toward the right\n";
     }
   }
   out << "\n  what drives the spread (standardised rank regression coefficients; R^2 of the rank "
@@ -1026,7 +1050,7 @@ McRun run_monte_carlo_run(
     plotted = run_gnuplot(dir / "mc.gp");
   }
   std::string text =
-      format_mc_text(summary) + "\nwrote " + dir.string() + written +
+      format_mc_text(summary, Display(design.units)) + "\nwrote " + dir.string() + written +
       (plotted && !summary.ellipses.empty() ? ", histograms and dispersion.png" : "") + "\n";
   return {std::move(summary), std::move(text)};
 }
@@ -1041,13 +1065,19 @@ std::string replay_monte_carlo_sample(const ConfigSource& source,
   std::vector<double> inputs;
   std::array<double, 6> aero;
   const Config c = runner.sample_config(index, inputs, aero);
+  const Display display(ls.design.units);
   std::ostringstream out;
   out << "caliber mc --replay " << index << ": study " << ls.study.name << ", seed "
       << ls.study.seed << "\n  inputs:";
   for (std::size_t i = 0; i < inputs.size(); ++i) {
+    // The study's units in SI; in imperial the SI value shown in the display's unit.
+    const std::string& unit = runner.input_units()[i];
+    const double x = inputs[i] * runner.input_factors()[i];
     out << " " << runner.input_names()[i] << " = "
-        << format_number(inputs[i] * runner.input_factors()[i])
-        << (runner.input_units()[i].empty() ? "" : " " + runner.input_units()[i]) << ";";
+        << (display.si() || unit.empty() || runner.input_factors()[i] != 1.0
+                ? format_number(x) + (unit.empty() ? "" : " " + unit)
+                : format_number(display.value_for(x, unit)) + " " + display.unit_for(unit))
+        << ";";
   }
   out << "\n";
   make_output_dir(dir);
@@ -1056,13 +1086,13 @@ std::string replay_monte_carlo_sample(const ConfigSource& source,
     Flight6DOptions o = runner.options_6dof();
     o.record_trajectory = true;
     const Flight6DOutput f = fly_6dof(runner.vehicle_6dof(c, aero, index), o);
-    out << format_table("6DOF flight of the sample", flight6d_rows(f.result));
+    out << format_table("6DOF flight of the sample", flight6d_rows(f.result), display);
     write_trajectory6d_csv(dir / (name + ".csv"), f.trajectory);
   } else {
     Flight2DOptions o = runner.options_2dof();
     o.record_trajectory = true;
     const Flight2DOutput f = fly_2dof(runner.vehicle_2dof(c, aero, index), o);
-    out << format_table("2DOF flight of the sample", flight_rows(f.result));
+    out << format_table("2DOF flight of the sample", flight_rows(f.result), display);
     write_trajectory_csv(dir / (name + ".csv"), f.trajectory);
   }
   write_text_file(dir / (name + ".yaml"), resolved_config_yaml(c));

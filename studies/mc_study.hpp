@@ -53,10 +53,16 @@ Histogram histogram(const std::vector<double>& values, int bins);
 
 /// One requirement's probability over all samples (a failed sample does not meet it).
 struct RequirementProbability {
-  std::string name;
+  std::string name;  ///< in SI (the JSON key)
   long met = 0;
   Probability probability;
+  std::optional<double> landing_radius;  ///< [m] the landing row's radius, which its name gives
 };
+
+/// "landing within 500 m of the site" in a unit system.
+std::string landing_requirement_name(double radius, const Display& display);
+/// A probability's name for people, in a unit system.
+std::string shown_name(const RequirementProbability& p, const Display& display);
 
 /// What drives one output's spread.
 struct OutputDrivers {
@@ -112,7 +118,11 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
 std::string failure_kind(const std::string& reason);
 
 /// The printed summary (without the list of files written).
-std::string format_mc_text(const McSummary& summary);
+std::string format_mc_text(const McSummary& summary, const Display& display = Display());
+/// An output's quantity (length, speed, acceleration; dimensionless for s, cal and deg, which
+/// both unit systems show alike) and its unit in a unit system.
+Quantity mc_output_quantity(const McOutputInfo& info);
+std::string mc_output_unit(const McOutputInfo& info, const Display& display);
 /// summary.csv: one row of statistics per output, in report units.
 std::string mc_summary_csv(const McSummary& summary);
 /// summary.json: study, counts, statistics, probabilities and sensitivities.

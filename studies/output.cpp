@@ -66,7 +66,8 @@ std::vector<OutputRow> flight6d_rows(const Flight6DResult& r) {
   return rows;
 }
 
-std::string format_table(const std::string& title, const std::vector<OutputRow>& rows) {
+std::string format_table(const std::string& title, const std::vector<OutputRow>& rows,
+                         const Display& display) {
   std::size_t width = 8;
   for (const auto& row : rows) width = std::max(width, row.label.size());
   std::ostringstream out;
@@ -75,10 +76,11 @@ std::string format_table(const std::string& title, const std::vector<OutputRow>&
       << "  " << std::right << std::setw(12) << "value"
       << "  unit\n";
   for (const auto& row : rows) {
+    const double value = display.value_for(row.value, row.unit);
     out << "  " << std::left << std::setw(static_cast<int>(width)) << row.label << "  "
         << std::right << std::setw(12) << std::fixed
-        << std::setprecision(std::abs(row.value) >= 100 ? 1 : 3) << row.value << "  " << row.unit
-        << "\n";
+        << std::setprecision(std::abs(value) >= 100 ? 1 : 3) << value << "  "
+        << display.unit_for(row.unit) << "\n";
   }
   return out.str();
 }

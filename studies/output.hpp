@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lib/core/numbers.hpp"
+#include "lib/core/units.hpp"
 #include "lib/io/output_file.hpp"
 #include "sim/flight6d.hpp"
 #include "sim/flight_result.hpp"
@@ -28,8 +29,9 @@ std::vector<OutputRow> flight_rows(const FlightResult& r);
 /// The 6DOF summary: flight_rows plus apogee position, horizontal speed, max angle of attack.
 std::vector<OutputRow> flight6d_rows(const Flight6DResult& r);
 
-/// Rows as an aligned table with units under a title.
-std::string format_table(const std::string& title, const std::vector<OutputRow>& rows);
+/// Rows as an aligned table with units under a title, in `display`'s units.
+std::string format_table(const std::string& title, const std::vector<OutputRow>& rows,
+                         const Display& display = Display());
 
 /// Rows as a JSON object {"key": value, ...} (null where a value does not exist); `extra` are
 /// string fields put first. Any text is escaped (quotes, backslashes, control characters).

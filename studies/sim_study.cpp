@@ -36,7 +36,8 @@ SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_tr
     s.trajectory_6dof = std::move(flight.trajectory);
     s.descent = flight.result.descent;
     s.descent_track = std::move(flight.descent_track);
-    s.notes = data_range_notes(flight.result.above_atmosphere_data, flight.result.above_wind_data);
+    s.notes = data_range_notes(flight.result.above_atmosphere_data, flight.result.above_wind_data,
+                               Display(config.units));
     model = std::string("6DOF rigid body") + (no_damping ? " without damping" : "") + ", " +
             (config.aero.tables_file.empty() ? "semi-empirical tables"
                                              : "tables " + config.aero.tables_file);
@@ -47,21 +48,23 @@ SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_tr
     s.trajectory_2dof = std::move(flight.trajectory);
     s.descent = flight.descent;
     s.descent_track = std::move(flight.descent_track);
-    s.notes = data_range_notes(flight.above_atmosphere_data, 0.0);
+    s.notes = data_range_notes(flight.above_atmosphere_data, 0.0, Display(config.units));
     model = "2DOF point mass";
   }
   if (s.descent) {
     for (const OutputRow& r : descent_rows(*s.descent, config)) s.rows.push_back(r);
   }
-  s.description = "model: " + model + ", " + integrator_label(config) + "; motor " +
-                  config.motor.name() + ", " + format_fixed("%.1f", config.motor.total_impulse()) +
-                  " N s in " + format_fixed("%.2f", config.motor.burn_time()) + " s";
+  s.description =
+      "model: " + model + ", " + integrator_label(config) + "; motor " + config.motor.name() +
+      ", " +
+      Display(config.units).with_unit("%.1f", config.motor.total_impulse(), Quantity::impulse) +
+      " in " + format_fixed("%.2f", config.motor.burn_time()) + " s";
   return s;
 }
 
-std::string format_sim_text(const SimStudy& s) {
-  return format_table("caliber sim: " + s.design + " (" + s.source + ")\n" + s.description,
-                      s.rows) +
+std::string format_sim_text(const SimStudy& s, const Display& display) {
+  return format_table("caliber sim: " + s.design + " (" + s.source + ")\n" + s.description, s.rows,
+                      display) +
          s.notes;
 }
 

@@ -31,7 +31,7 @@ struct SimStudy {
 /// rate derivatives (InputError for the 2DOF). Throws SimulationError for a failed flight.
 SimStudy compute_sim_study(const Config& config, bool no_damping, bool record_trajectory);
 /// The summary table under its title.
-std::string format_sim_text(const SimStudy& study);
+std::string format_sim_text(const SimStudy& study, const Display& display = Display());
 /// The summary as JSON: name, model ("2dof" or "6dof") and every row.
 std::string sim_summary_json(const SimStudy& study);
 /// The recorded trajectory as CSV (the 2DOF's or the 6DOF's columns).

@@ -68,20 +68,25 @@ SweepResult run_sweep(const ConfigSource& source, const std::vector<Override>& o
 }
 
 std::string format_sweep_text(const SweepResult& sweep, const SweepSpec& spec,
-                              const std::string& design) {
+                              const std::string& design, const Display& d) {
+  using Q = Quantity;
+  const std::string m(d.unit(Q::length)), v(d.unit(Q::speed));
   std::ostringstream out;
   out << "caliber sweep: " << design << ", " << spec.path << " from " << spec.from << " to "
       << spec.to << " in " << spec.steps << " values (2DOF)\n";
-  out << "  " << spec.path << (sweep.unit.empty() ? "" : " [" + sweep.unit + "]")
-      << "   apogee [m]   max speed [m/s]   max Mach   rail exit [m/s]\n";
+  out << "  " << spec.path << (sweep.unit.empty() ? "" : " [" + sweep.unit + "]") << "   apogee ["
+      << m << "]   max speed [" << v << "]   max Mach   rail exit [" << v << "]\n";
   for (const SweepPoint& p : sweep.points) {
     if (!p.error.empty()) {
       out << "  " << format_number(p.value) << "   failed: " << p.error << "\n";
       continue;
     }
-    out << "  " << format_fixed("%-12.6g", p.value) << format_fixed(" %12.1f", p.result.apogee)
-        << format_fixed(" %17.2f", p.result.max_speed) << format_fixed(" %10.3f", p.result.max_mach)
-        << format_fixed(" %17.2f", p.result.rail_exit_speed) << "\n";
+    // The swept value in the unit of --from; the flight's outputs in the display's units.
+    out << "  " << format_fixed("%-12.6g", p.value)
+        << d.number(" %12.1f", p.result.apogee, Q::length)
+        << d.number(" %17.2f", p.result.max_speed, Q::speed)
+        << format_fixed(" %10.3f", p.result.max_mach)
+        << d.number(" %17.2f", p.result.rail_exit_speed, Q::speed) << "\n";
   }
   return out.str();
 }

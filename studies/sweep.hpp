@@ -36,7 +36,7 @@ SweepResult run_sweep(const ConfigSource& source, const std::vector<Override>& o
 
 /// The printed table: one line per value, failed flights with their reason.
 std::string format_sweep_text(const SweepResult& sweep, const SweepSpec& spec,
-                              const std::string& design);
+                              const std::string& design, const Display& display = Display());
 /// sweep.csv: the swept value (unit in the header), the outputs and a status column.
 std::string sweep_csv(const SweepResult& sweep);
 /// sweep.gp: four panels over the swept value, from sweep.csv.

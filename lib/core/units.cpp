@@ -7,6 +7,7 @@
 #include <span>
 
 #include "lib/core/errors.hpp"
+#include "lib/core/numbers.hpp"
 
 namespace caliber {
 namespace {
@@ -237,6 +238,54 @@ std::string_view display_unit(Quantity q, UnitSystem system) {
 double to_display(double value_in_si, Quantity q, UnitSystem system) {
   const std::string_view unit = display_unit(q, system);
   return unit.empty() ? value_in_si : value_in_si / unit_factor(unit, q);
+}
+
+std::string Display::number(const char* format, double x, Quantity q) const {
+  return format_fixed(format, value(x, q));
+}
+
+std::string Display::with_unit(const char* format, double x, Quantity q) const {
+  const std::string_view u = unit(q);
+  return u.empty() ? number(format, x, q) : number(format, x, q) + " " + std::string(u);
+}
+
+std::string Display::given(double x, Quantity q) const {
+  return si() || unit(q) == si_unit(q) ? format_number(x) : format_fixed("%.1f", value(x, q));
+}
+
+namespace {
+
+// The quantity whose SI unit is `si`; dimensionless for none.
+Quantity quantity_of_si_unit(std::string_view si) {
+  for (Quantity q :
+       {Quantity::length, Quantity::mass, Quantity::time, Quantity::speed, Quantity::acceleration,
+        Quantity::force, Quantity::impulse, Quantity::inertia, Quantity::area}) {
+    if (si_unit(q) == si) return q;
+  }
+  return Quantity::dimensionless;
+}
+
+// 1 ft lbf = 0.3048 m x 4.4482216152605 N (energy has no Quantity: it is only printed).
+constexpr double kFootPoundForce = 0.3048 * 4.4482216152605;
+
+}  // namespace
+
+std::string Display::unit_for(std::string_view si_name) const {
+  if (si()) return std::string(si_name);
+  if (si_name == "J") return "ft lbf";
+  const Quantity q = quantity_of_si_unit(si_name);
+  return q == Quantity::dimensionless ? std::string(si_name) : std::string(unit(q));
+}
+
+double Display::value_for(double x, std::string_view si_name) const {
+  if (si()) return x;
+  if (si_name == "J") return x / kFootPoundForce;
+  return value(x, quantity_of_si_unit(si_name));
+}
+
+std::string Display::short_length(const char* format, double x) const {
+  // 1 in = 0.0254 m exactly (international inch, 1959).
+  return si() ? format_fixed(format, 1e3 * x) + " mm" : format_fixed(format, x / 0.0254) + " in";
 }
 
 }  // namespace caliber

@@ -51,6 +51,36 @@ std::string_view display_unit(Quantity q, UnitSystem system);
 /// A value in SI as shown in display_unit(q, system).
 double to_display(double value_in_si, Quantity q, UnitSystem system);
 
+/// The one place printed and reported numbers get their units: a value in SI formatted in a
+/// unit system. Passed down to the renderers (text, report tables); physics never sees it.
+class Display {
+ public:
+  explicit Display(UnitSystem system = UnitSystem::si) : system_(system) {}
+  UnitSystem system() const { return system_; }
+  bool si() const { return system_ == UnitSystem::si; }
+  /// The unit q is shown in ("ft"; "" for dimensionless).
+  std::string_view unit(Quantity q) const { return display_unit(q, system_); }
+  /// The number shown for an SI value.
+  double value(double si, Quantity q) const { return to_display(si, q, system_); }
+  /// The number alone, printf-formatted ("%10.1f").
+  std::string number(const char* format, double si, Quantity q) const;
+  /// The number and its unit ("9842.5 ft"; the number alone for dimensionless).
+  std::string with_unit(const char* format, double si, Quantity q) const;
+  /// A value as given (a requirement's limit): the shortest exact text in SI ("3000"), one
+  /// decimal in imperial ("9842.5"), which converted values never end in exactly.
+  std::string given(double si, Quantity q) const;
+  /// The unit shown for a value written in the SI unit `si` ("m/s" -> "ft/s", "J" -> "ft lbf");
+  /// `si` itself when it is none of the quantities' SI units ("cal", "deg", "%").
+  std::string unit_for(std::string_view si) const;
+  /// The number shown for a value in the SI unit `si`.
+  double value_for(double x, std::string_view si) const;
+  /// A short length for people: mm in SI, inches in imperial ("12.3 mm", "0.48 in").
+  std::string short_length(const char* format, double si) const;
+
+ private:
+  UnitSystem system_;
+};
+
 /// [m/s^2] standard gravity g0 (CGPM 1901): the pound-force, the "g" unit, specific impulse.
 inline constexpr double kStandardGravity = 9.80665;
 

@@ -438,6 +438,8 @@ struct Config {
   OptimizationConfig optimization;
   SimulationConfig simulation;
   std::optional<MonteCarloConfig> monte_carlo;  ///< the design file's own study, if any
+  /// The units printed and reported values are shown in (CSV and JSON stay SI).
+  UnitSystem units = UnitSystem::si;
 
   /// The mass model's inputs: components, fin sets, motor case and grain, given values.
   /// Throws InputError when the file does not say enough (e.g. no grain where no loaded value

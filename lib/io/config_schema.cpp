@@ -57,6 +57,11 @@ const EnumWords<Integrator> kIntegrators{
     {Integrator::dopri, {"dopri", "adaptive Dormand-Prince 5(4)"}},
     {Integrator::ab2, {"ab2", "Adams-Bashforth 2, fixed step (the framework's)"}},
 };
+const EnumWords<UnitSystem> kUnitSystems{
+    {UnitSystem::si, {"si", "m, kg, m/s, m/s^2, N, N s"}},
+    {UnitSystem::imperial, {"imperial", "ft, lb, ft/s, ft/s^2, lbf, lbf s"}},
+};
+
 const EnumWords<Objective> kObjectives{
     {Objective::min_impulse, {"min-impulse", "smallest total impulse"}},
     {Objective::min_liftoff_mass, {"min-liftoff-mass", "lightest rocket at lift-off"}},
@@ -1019,6 +1024,7 @@ void describe_distribution(ConfigVisitor& v, Distribution& d, const FieldInfo& v
 const EnumWords<FlightModel>& flight_model_words() { return kFlightModels; }
 const EnumWords<Integrator>& integrator_words() { return kIntegrators; }
 const EnumWords<Objective>& objective_words() { return kObjectives; }
+const EnumWords<UnitSystem>& unit_system_words() { return kUnitSystems; }
 const EnumWords<SolverKind>& solver_words() { return kSolvers; }
 const EnumWords<NoseShape>& nose_shape_words() { return kNoseShapes; }
 const EnumWords<FinShape>& fin_shape_words() { return kFinShapes; }
@@ -1096,6 +1102,11 @@ void describe(ConfigVisitor& v, MonteCarloConfig& mc) {
 
 void describe(ConfigVisitor& v, Config& c) {
   v.text({"name", "the design's name (in outputs)"}, c.name, std::string("unnamed"));
+  choice(v,
+         {"units",
+          "units of the printed text and the report's tables (CSV and JSON files stay SI, the "
+          "unit in each column's name); --units overrides it"},
+         c.units, kUnitSystems, UnitSystem::si);
   required_section(v, {"site", "the launch site"}, c.site, describe_site);
   required_section(v, {"rail", "the launch rail"}, c.rail, describe_rail);
   defaulted_section(v, {"wind", "the mean wind and turbulence (absent: calm)"}, c.wind,

@@ -18,6 +18,7 @@ void describe(ConfigVisitor& v, MonteCarloConfig& study);
 const EnumWords<FlightModel>& flight_model_words();
 const EnumWords<Integrator>& integrator_words();
 const EnumWords<Objective>& objective_words();
+const EnumWords<UnitSystem>& unit_system_words();
 const EnumWords<SolverKind>& solver_words();
 const EnumWords<NoseShape>& nose_shape_words();
 const EnumWords<FinShape>& fin_shape_words();
