@@ -14,6 +14,7 @@ add_executable(caliber_tests
   test_descent.cpp
   test_environment.cpp
   test_environment_flight.cpp
+  test_display_units.cpp
   test_drag_file.cpp
   test_flight2d.cpp
   test_flight6d.cpp

@@ -116,6 +116,20 @@ endif()
 expect_run(0 "6DOF flight of the sample" mc --study ${SOURCE_DIR}/studies/mc_everything.yaml --replay 7 --out mc_replay)
 # Without a study: the framework's "everything" group about the design (issue 16).
 expect_run(0 "study everything" mc -n 8 --model 2dof --out mc_default)
+
+# Units for the user: --units (or units: in the file) for what is printed; the files stay SI.
+expect_run(0 "ft/s" sim --units imperial)
+expect_run(0 "\"apogee_m\"" sim --json --units imperial)
+expect_run(0 "apogee above the site [ft]" mc -n 4 --model 2dof --units imperial --out mc_imperial)
+file(READ "${WORK_DIR}/mc_imperial/summary.csv" mc_imperial_csv)
+string(FIND "${mc_imperial_csv}" "apogee_m,m," found)
+if(found EQUAL -1)
+  message(FATAL_ERROR "summary.csv with --units imperial is not SI:\n${mc_imperial_csv}")
+endif()
+expect_run(0 "apogee 9842.5 +- 328.1 ft" optimize --no-verify --units imperial --out opt_imperial)
+expect_run(0 "ft/s" sim --set units=imperial)
+expect_run(2 "--units: metric not in" sim --units metric)
+expect_run(2 "units" sim --set units=metric)
 expect_run(0 "inertia.loaded.pitch nominal +- N(0, 10 % of nominal)" mc -n 8 --model 2dof --out mc_default)
 expect_run(0 "2DOF" mc --study ${SOURCE_DIR}/studies/mc_propulsion.yaml -n 20 --model 2dof --out mc2)
 

@@ -13,12 +13,14 @@
 #include <sstream>
 
 #include "lib/core/errors.hpp"
+#include "lib/core/numbers.hpp"
 #include "lib/core/units.hpp"
 #include "lib/environment/rail.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
 #include "sim/monte_carlo.hpp"
 #include "studies/design_report.hpp"
+#include "studies/html_report.hpp"
 #include "studies/mc_study.hpp"
 #include "tests/scratch.hpp"
 
@@ -577,4 +579,44 @@ TEST_CASE("A sample file that cannot be written stops the run with its name", "[
                                }),
                     "disk full");
   CHECK(calls == 3);  // one thread: the samples after the failure are not flown or reported
+}
+
+// Units for the user (issue 16): the printed summary in feet (1 ft = 0.3048 m exactly), the
+// files in SI (test_display_units.cpp tests the Display itself).
+TEST_CASE("The Monte Carlo summary is in the user's units; summary.json stays SI", "[units][mc]") {
+  const std::filesystem::path dir = scratch_dir("units_mc");
+  Config design = load_example_config();
+  design.units = UnitSystem::imperial;
+  const MonteCarloConfig mc = thrust_study(5, FlightModel::point_mass_2dof);
+  const McRun run = run_monte_carlo_run(design, mc, quiet(), dir);
+  const McSummary& m = run.summary;
+  const OutputStatistics& apogee = m.statistics[kApogee];
+  REQUIRE(apogee.count == 5);
+  // The run's printed text follows the design's units: the apogee row in feet.
+  CHECK_THAT(run.text, Catch::Contains("apogee above the site [ft]"));
+  const std::string mean_ft = format_fixed(
+      std::abs(apogee.mean / 0.3048) >= 1000 ? "%10.1f" : "%10.3f", apogee.mean / 0.3048);
+  // The label padded to 30 characters, then the mean.
+  CHECK_THAT(run.text, Catch::Contains("apogee above the site [ft]    " + mean_ft));
+  // The varied thrust in lbf: U(1500, 1900) N = U(337.2, 427.1) lbf.
+  CHECK_THAT(run.text, Catch::Contains("lbf"));
+  // No row left in SI: every length and speed row is in feet.
+  const std::string imperial = format_mc_text(m, Display(UnitSystem::imperial));
+  CHECK(imperial.find("[m") == std::string::npos);
+  CHECK(imperial.find(" m ") == std::string::npos);
+  // SI as before.
+  const std::string si = format_mc_text(m);
+  CHECK_THAT(si, Catch::Contains("apogee above the site [m]"));
+  CHECK_THAT(si,
+             Catch::Contains(format_fixed(apogee.mean >= 1000 ? "%10.1f" : "%10.3f", apogee.mean)));
+  // The files keep SI, the unit in the column name.
+  const std::string json = read_text(dir / "summary.json");
+  CHECK_THAT(json, Catch::Contains("\"apogee_m\""));
+  CHECK_THAT(read_text(dir / "summary.csv"), Catch::Contains("apogee_m,m,"));
+  // The report's statistics table too.
+  const ReportTable t = mc_statistics_table(m, Display(UnitSystem::imperial));
+  CHECK(t.rows.front()[1] == "ft");
+  CHECK(t.rows.front()[2] ==
+        format_fixed(apogee.mean / 0.3048 >= 1000 ? "%.1f" : "%.3f", apogee.mean / 0.3048));
+  CHECK(mc_statistics_table(m).rows.front()[1] == "m");
 }
