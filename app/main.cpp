@@ -118,6 +118,7 @@ int run(int argc, char** argv) {
   CLI::App* response_cmd = app.add_subcommand(
       "response", "aerodynamic response study: three free-flight cases with damping on and off");
   add_design_options(response_cmd, response);
+  add_units_option(response_cmd, response);
 
   caliber::cli::OptimizeOptions optimize;
   CLI::App* optimize_cmd = app.add_subcommand(

@@ -101,11 +101,22 @@ ResponseStudy compute_response_study(const Config& c) {
   return study;
 }
 
-std::string format_response_text(const ResponseStudy& s) {
+std::string format_response_text(const ResponseStudy& s, const Display& d) {
+  // In SI as the stream prints the numbers; in another system converted to 5 digits.
+  const auto v = [&](double x, Quantity q) {
+    std::ostringstream t;
+    if (d.si()) {
+      t << x;
+    } else {
+      t << format_fixed("%.5g", d.value(x, q));
+    }
+    return t.str() + " " + std::string(d.unit(q));
+  };
   std::ostringstream out;
-  out << "caliber response: " << s.design << ", free flight at 100 m/s, no gravity, " << s.altitude
-      << " m, mass " << s.mass << " kg, CG " << s.cg << " m, Iy " << s.pitch_inertia
-      << " kg m^2, 20 s\n"
+  out << "caliber response: " << s.design << ", free flight at " << v(100.0, Quantity::speed)
+      << ", no gravity, " << v(s.altitude, Quantity::length) << ", mass "
+      << v(s.mass, Quantity::mass) << ", CG " << v(s.cg, Quantity::length) << ", Iy "
+      << v(s.pitch_inertia, Quantity::inertia) << ", 20 s\n"
       << "  case                  damping  signal  amplitude [deg]  settling [s]  omega_d [rad/s]  "
          "f_d [Hz]\n";
   for (const ResponseRun& r : s.runs) {
@@ -184,7 +195,7 @@ std::string run_response_study(const Config& c, const std::filesystem::path& dir
     write_text_file(dir / "response.gp", response_gnuplot_script(study));
     plotted = run_gnuplot(dir / "response.gp");
   }
-  return format_response_text(study) + "wrote " + dir.string() +
+  return format_response_text(study, Display(c.units)) + "wrote " + dir.string() +
          "/response_summary.csv, one CSV per run" + (plotted ? " and a PNG per case" : "") + "\n";
 }
 

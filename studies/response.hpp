@@ -46,7 +46,7 @@ struct ResponseStudy {
 /// with a 10 m/s wind at 90 deg — with damping on and off, on the design's burnout mass, CG
 /// and inertia at the site altitude, for 20 s.
 ResponseStudy compute_response_study(const Config& config);
-std::string format_response_text(const ResponseStudy& study);
+std::string format_response_text(const ResponseStudy& study, const Display& display = Display());
 /// One run's trajectory: time, alpha, beta, the Euler angles and the rates, in degrees.
 std::string response_run_csv(const ResponseRun& run);
 std::string response_summary_csv(const ResponseStudy& study);
