@@ -360,16 +360,8 @@ FinSizingResult compute_fin_sizing(const ConfigSource& source,
 
 std::string format_fin_sizing_text(const FinSizingResult& r, const Display& d) {
   using Q = Quantity;
-  // A value the file gave: as the stream prints it in SI, converted to 4 digits otherwise.
-  const auto given = [&](double si, Q q) {
-    std::ostringstream x;
-    if (d.si()) {
-      x << si;
-    } else {
-      x << fmt("%.4g", d.value(si, q));
-    }
-    return x.str() + " " + std::string(d.unit(q));
-  };
+  // A value the file gave: as the stream prints it in SI (%g), to 4 digits otherwise.
+  const auto given = [&](double x, Q q) { return d.with_unit(d.si() ? "%g" : "%.4g", x, q); };
   const auto len = [&](double si) { return d.number("%.4f", si, Q::length); };
   const auto speed = [&](double si) { return d.with_unit("%.2f", si, Q::speed); };
   const std::string m(d.unit(Q::length));

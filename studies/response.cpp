@@ -102,16 +102,8 @@ ResponseStudy compute_response_study(const Config& c) {
 }
 
 std::string format_response_text(const ResponseStudy& s, const Display& d) {
-  // In SI as the stream prints the numbers; in another system converted to 5 digits.
-  const auto v = [&](double x, Quantity q) {
-    std::ostringstream t;
-    if (d.si()) {
-      t << x;
-    } else {
-      t << format_fixed("%.5g", d.value(x, q));
-    }
-    return t.str() + " " + std::string(d.unit(q));
-  };
+  // In SI as the stream prints the numbers (%g), in another system to 5 digits.
+  const auto v = [&](double x, Quantity q) { return d.with_unit(d.si() ? "%g" : "%.5g", x, q); };
   std::ostringstream out;
   out << "caliber response: " << s.design << ", free flight at " << v(100.0, Quantity::speed)
       << ", no gravity, " << v(s.altitude, Quantity::length) << ", mass "
