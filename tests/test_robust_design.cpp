@@ -378,8 +378,8 @@ TEST_CASE("chance constraints: the configuration", "[robust][chance][config]") {
   CHECK(!c.optimization.chance_constraints.rail_exit_speed);
   // Levels in (0, 1), named by the file, line and key.
   CHECK_THAT(load_error(second_with("  chance_constraints: {apogee: 1.0}\n")),
-             Contains("second_rocket.yaml:") && Contains("optimization.chance_constraints.apogee") &&
-                 Contains("(0, 1)"));
+             Contains("second_rocket.yaml:") &&
+                 Contains("optimization.chance_constraints.apogee") && Contains("(0, 1)"));
   CHECK_THAT(load_error(second_with("  chance_constraints: {apogee: 0}\n")), Contains("(0, 1)"));
   // Unknown requirement names.
   CHECK_THAT(load_error(second_with("  chance_constraints: {apogee_band: 0.9}\n")),
@@ -518,8 +518,8 @@ TEST_CASE("chance constraints: a level is met only when every check reaches it",
   r.robust.in_loop.met = {900};
   r.robust.in_loop.met_all = 900;
   const auto with_fresh = [&](double estimate, double low, double high) {
-    r.robust.fresh.probabilities = {{"apogee within the band", 0, {estimate, low, high}},
-                                    {"all requirements together", 0, {estimate, low, high}}};
+    r.robust.fresh.probabilities = {{"apogee within the band", 0, {estimate, low, high}, {}},
+                                    {"all requirements together", 0, {estimate, low, high}, {}}};
     return chance_verdicts(r).at(0);
   };
   ChanceVerdict v = with_fresh(0.93, 0.91, 0.95);
