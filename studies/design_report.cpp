@@ -412,7 +412,7 @@ MonteCarloConfig design_job_study(const Config& loaded, const Config& design) {
   return study;
 }
 
-ReportTable robust_comparison_table(const RobustComparison& r) {
+ReportTable robust_comparison_table(const RobustComparison& r, const Display& d) {
   ReportTable t;
   t.id = "robust-comparison";
   const std::string name = r.chance ? "chance-constrained design" : "robust design";
@@ -426,12 +426,17 @@ ReportTable robust_comparison_table(const RobustComparison& r) {
     cells.resize(t.header.size());
     t.rows.push_back(std::move(cells));
   };
-  row({"total impulse [N s]", fixed("%.1f", r.nominal.point.impulse),
-       fixed("%.1f", r.robust.point.impulse)});
-  row({"empty mass [kg]", fixed("%.3f", r.nominal.point.empty_mass),
-       fixed("%.3f", r.robust.point.empty_mass)});
-  row({"fin size D [m]", fixed("%.4f", r.nominal.point.fin_size),
-       fixed("%.4f", r.robust.point.fin_size)});
+  const auto variable = [&](const std::string& what, Quantity q, const char* format, double nominal,
+                            double robust) {
+    row({what + " [" + std::string(d.unit(q)) + "]", d.number(format, nominal, q),
+         d.number(format, robust, q)});
+  };
+  variable("total impulse", Quantity::impulse, "%.1f", r.nominal.point.impulse,
+           r.robust.point.impulse);
+  variable("empty mass", Quantity::mass, "%.3f", r.nominal.point.empty_mass,
+           r.robust.point.empty_mass);
+  variable("fin size D", Quantity::length, d.si() ? "%.4f" : "%.3f", r.nominal.point.fin_size,
+           r.robust.point.fin_size);
   const std::size_t nr = r.requirement_names.size();
   const auto level = [&](std::size_t i) -> std::string {
     for (const ChanceConstraint& k : r.levels) {
@@ -603,8 +608,8 @@ void write_design_report(const DesignJob& job, const fs::path& dir) {
         std::string(r.chance ? "The chance-constrained design minimises the objective subject to "
                                "optimization.chance_constraints"
                              : "The robust design maximises P(every requirement)") +
-        " under the monte_carlo section; the report's other sections are of it.");
-    report.table(robust_comparison_table(r));
+        " under " + r.study_source + "; the report's other sections are of it.");
+    report.table(robust_comparison_table(r, Display(job.design.units)));
     report.svg(robust_apogee_histogram_svg(r, job.design.requirements), "robust_apogee.svg",
                "apogee in the two fresh 6DOF Monte Carlos (common bins, failed samples "
                "excluded), the requirement band in red");

@@ -50,7 +50,8 @@ struct ReportTable;  // studies/html_report.hpp (which includes this header)
 /// id "robust-comparison": the nominal optimum and the robust (or chance-constrained) design
 /// side by side: variables, P(each requirement) in the loop and in the fresh 6DOF Monte Carlo
 /// with their Wilson intervals, and the levels of chance constraints.
-ReportTable robust_comparison_table(const RobustComparison& comparison);
+ReportTable robust_comparison_table(const RobustComparison& comparison,
+                                    const Display& display = Display());
 
 /// The report's verdict: one sentence, then each failed check on its own line.
 std::string design_verdict(const DesignJob& job);

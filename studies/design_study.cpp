@@ -10,6 +10,7 @@
 #include "lib/core/units.hpp"
 #include "lib/io/csv.hpp"
 #include "studies/catalog_study.hpp"
+#include "studies/design_report.hpp"
 #include "studies/json_output.hpp"
 #include "studies/output.hpp"
 #include "studies/plot.hpp"
@@ -303,7 +304,7 @@ std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& r) {
   return out;
 }
 
-std::string format_robust_text(const RobustComparison& r) {
+std::string format_robust_text(const RobustComparison& r, const Display& d) {
   std::ostringstream out;
   const RobustSolution& s = r.solution;
   const std::string name = r.chance ? "chance-constrained design" : "robust design";
@@ -311,18 +312,18 @@ std::string format_robust_text(const RobustComparison& r) {
     const ChanceSolution& c = r.chance_solution;
     out << "\nchance-constrained design (objective "
         << (r.objective == Objective::min_liftoff_mass ? "min-liftoff-mass" : "min-impulse")
-        << " subject to optimization.chance_constraints under the monte_carlo section)\n  search: "
-        << c.search.solver << " (" << c.search.status
+        << " subject to optimization.chance_constraints under " << r.study_source
+        << ")\n  search: " << c.search.solver << " (" << c.search.status
         << (c.search.feasible ? "" : "; the last stage ended with a level unmet") << "); "
         << c.search.evaluations << " candidates x " << r.loop_study.samples
         << " common 2DOF samples (seed " << r.loop_study.seed << "), " << f("%.1f", c.seconds)
         << " s\n";
   } else {
-    out << "\nrobust design (objective max-probability): P(every requirement) under the "
-           "monte_carlo section\n  search: "
-        << s.search.solver << " (" << s.search.status << "); " << s.search.evaluations
-        << " candidates x " << r.loop_study.samples << " common 2DOF samples (seed "
-        << r.loop_study.seed << "), " << f("%.1f", s.seconds) << " s\n";
+    out << "\nrobust design (objective max-probability): P(every requirement) under "
+        << r.study_source << "\n  search: " << s.search.solver << " (" << s.search.status << "); "
+        << s.search.evaluations << " candidates x " << r.loop_study.samples
+        << " common 2DOF samples (seed " << r.loop_study.seed << "), " << f("%.1f", s.seconds)
+        << " s\n";
   }
   if (r.refinement) {
     const Refinement6dof& x = *r.refinement;
@@ -336,13 +337,17 @@ std::string format_robust_text(const RobustComparison& r) {
   out << "  the nominal requirements the samples do not grade (max Mach, launch wind, ...) hold "
          "at the "
       << name << " as constraints\n"
-      << "                                          nominal optimum        " << name << "\n"
-      << "  total impulse [N s]                     " << f("%-23.1f", r.nominal.point.impulse)
-      << f("%.1f", r.robust.point.impulse) << "\n"
-      << "  empty mass [kg]                         " << f("%-23.3f", r.nominal.point.empty_mass)
-      << f("%.3f", r.robust.point.empty_mass) << "\n"
-      << "  fin size D [m]                          " << f("%-23.4f", r.nominal.point.fin_size)
-      << f("%.4f", r.robust.point.fin_size) << "\n";
+      << "                                          nominal optimum        " << name << "\n";
+  using Q = Quantity;
+  const auto variable = [&](const std::string& what, Q q, const char* format, double nominal,
+                            double robust) {
+    out << "  " << pad(what + " [" + std::string(d.unit(q)) + "]", 40)
+        << pad(d.number(format, nominal, q), 23) << d.number(format, robust, q) << "\n";
+  };
+  variable("total impulse", Q::impulse, "%.1f", r.nominal.point.impulse, r.robust.point.impulse);
+  variable("empty mass", Q::mass, "%.3f", r.nominal.point.empty_mass, r.robust.point.empty_mass);
+  variable("fin size D", Q::length, d.si() ? "%.4f" : "%.3f", r.nominal.point.fin_size,
+           r.robust.point.fin_size);
   const auto block = [&](const std::string& title, auto&& of) {
     out << "  " << title << "\n";
     for (std::size_t i = 0; i <= r.requirement_names.size(); ++i) {
@@ -566,6 +571,19 @@ std::string robust_apogee_histogram_svg(const RobustComparison& r, const Require
 OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) {
   if (c.optimization.objective == Objective::max_probability ||
       c.optimization.chance_constraints.any()) {
+    if (!c.monte_carlo || (c.monte_carlo->parameters.empty() && !c.monte_carlo->aero_error)) {
+      // No uncertainty model of its own: the framework's "everything" study about the design,
+      // as `caliber mc` and `caliber design` fly then (its samples and seed from the file's
+      // monte_carlo section when there is one). The designs written keep the file's section.
+      Config with = c;
+      with.monte_carlo = default_robustness_study(c);
+      OptimizeStudy s = compute_optimize_study(with, verify, threads);
+      s.robust->study_source = "the framework's \"" + with.monte_carlo->name +
+                               "\" study (the design file has no monte_carlo parameters)";
+      s.design.monte_carlo = c.monte_carlo;
+      s.nominal_design.monte_carlo = c.monte_carlo;
+      return s;
+    }
     // The uncertainty model is checked before any flight (a clear error without one).
     { const ProbabilityProblem check(c); }
     Config nominal = c;
@@ -643,7 +661,8 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats, const Displ
       << "\n  solver status: " << sol.status << "; " << s.solution.evaluations << " 2DOF flights, "
       << f("%.3f", s.solution.seconds) << " s\n";
   if (s.robust && s.robust->chance) {
-    out << "  chance constraints (optimization.chance_constraints): this is the nominal optimum the "
+    out << "  chance constraints (optimization.chance_constraints): this is the nominal optimum "
+           "the "
            "search starts from; the chance-constrained design, written to design.yaml, is "
            "compared with it at the end\n";
   } else if (s.robust) {
@@ -771,7 +790,7 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats, const Displ
         << " solver evaluations, " << f("%.1f", s.solution.seconds * 1e3) << " ms"
         << (!s.verification.steps.empty() ? " (last verification pass)" : "") << "\n";
   }
-  if (s.robust) out << format_robust_text(*s.robust);
+  if (s.robust) out << format_robust_text(*s.robust, d);
   return out.str();
 }
 

@@ -97,6 +97,9 @@ struct RobustComparison {
   MonteCarloConfig refine_study;  ///< its samples (6DOF, refine_samples, the in-loop seed)
   MonteCarloConfig loop_study;    ///< the in-loop study (2DOF, optimization.samples)
   MonteCarloConfig fresh_study;   ///< the re-check (6DOF, monte_carlo.samples, seed + 1)
+  /// The uncertainty model's origin, for the text: "the monte_carlo section", or the
+  /// framework's study when the design file has none.
+  std::string study_source = "the monte_carlo section";
   std::vector<std::string> requirement_names;  ///< McRequirements order
   std::vector<std::string> free_names;
   double seconds = 0.0;  ///< [s] the search and both re-checks
@@ -121,7 +124,8 @@ struct ChanceVerdict {
 std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& comparison);
 
 /// The side-by-side table and the fidelity note.
-std::string format_robust_text(const RobustComparison& comparison);
+std::string format_robust_text(const RobustComparison& comparison,
+                               const Display& display = Display());
 /// robust.json: both designs' variables and probabilities with their Wilson intervals.
 std::string robust_json(const RobustComparison& comparison);
 

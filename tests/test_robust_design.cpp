@@ -235,6 +235,38 @@ TEST_CASE("robust: max-probability needs an uncertainty model", "[robust]") {
   CHECK_THROWS_WITH(ProbabilityProblem(c), Contains("monte_carlo.nominal"));
 }
 
+TEST_CASE("robust: a design file without an uncertainty model optimizes under the framework's",
+          "[robust]") {
+  // As `caliber mc` and `caliber design` do: no monte_carlo parameters means the framework's
+  // "everything" study about the design (studies/design_report.hpp), with the samples and seed
+  // of the file's section; the designs written keep the file's own (parameterless) section.
+  Config c = load_config_file(kSecond);
+  c.optimization.objective = Objective::max_probability;
+  c.optimization.samples = 100;
+  c.monte_carlo = MonteCarloConfig{};
+  c.monte_carlo->samples = 60;
+  c.monte_carlo->seed = 17;
+  const OptimizeStudy s = compute_optimize_study(c, false, 2);
+  REQUIRE(s.robust);
+  CHECK_THAT(s.robust->study_source, Contains("framework's \"everything\" study"));
+  CHECK(s.robust->loop_study.name == "everything");
+  CHECK(s.robust->loop_study.parameters.size() == default_robustness_study(c).parameters.size());
+  CHECK(s.robust->loop_study.seed == 17);
+  CHECK(s.robust->fresh_study.samples == 60);
+  CHECK(s.robust->fresh_study.seed == 18);
+  CHECK(s.design.monte_carlo == c.monte_carlo);
+  CHECK(s.nominal_design.monte_carlo == c.monte_carlo);
+  CHECK_THAT(format_robust_text(*s.robust), Contains("under the framework's \"everything\""));
+  // The variables in the user's units (1 lbf = 4.4482216152605 N, 1 lb = 0.45359237 kg exactly).
+  const std::string imperial = format_robust_text(*s.robust, Display(UnitSystem::imperial));
+  CHECK_THAT(imperial,
+             Contains("total impulse [lbf s]") &&
+                 Contains(format_fixed("%.1f", s.robust->robust.point.impulse / 4.4482216152605)) &&
+                 Contains("empty mass [lb]") &&
+                 Contains(format_fixed("%.3f", s.robust->robust.point.empty_mass / 0.45359237)));
+  CHECK_THAT(imperial, !Contains("[N s]") && !Contains("[kg]"));
+}
+
 TEST_CASE("robust: the second rocket's robust design beats its nominal optimum", "[robust]") {
   // The nominal optimum (min-impulse, every requirement met at the nominal point) against the
   // max-probability design from it, both graded by a fresh 2DOF Monte Carlo with another seed
