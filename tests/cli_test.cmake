@@ -92,8 +92,13 @@ expect_run(0 "FEASIBLE design" optimize --set aerodynamics.cd=build-up --set req
 expect_run(0 "apogee above the site" sim opt2/design.yaml)
 expect_run(0 "6DOF verification" optimize --set aerodynamics.cd=build-up --set requirements.static_margin_max=3.5 --out opt3)
 expect_run(2 "optimization.solver" optimize --set optimization.solver=newton)
-# The max-probability objective needs the design's uncertainty model (issue 15).
-expect_run(2 "max-probability needs a monte_carlo section" optimize --set optimization.objective=max-probability --out opt_robust)
+# The max-probability objective (issue 15) without the design's own uncertainty model flies the
+# framework's "everything" study about the design, as caliber mc does, and says so.
+expect_run(0 "under the framework's \"everything\" study" optimize --set optimization.objective=max-probability
+           --set optimization.samples=200 --set monte_carlo.samples=200 --out opt_robust)
+if(NOT EXISTS "${WORK_DIR}/opt_robust/robust.json")
+  message(FATAL_ERROR "caliber optimize with max-probability did not write robust.json")
+endif()
 expect_run(0 "empty mass keeping the apogee in the band" derive --impulse-points 4 --mass-points 3 --out der)
 if(NOT EXISTS "${WORK_DIR}/der/mass_intervals.csv")
   message(FATAL_ERROR "caliber derive did not write mass_intervals.csv")
