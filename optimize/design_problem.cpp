@@ -185,7 +185,7 @@ DesignProblem::DesignProblem(const Config& config, ProblemOptions options)
   const FinConfig& f = config.rocket.fins;
   nominal_liftoff_mass_ = config.mass_model().loaded().mass;
   nominal_ = {config.motor.total_impulse(), config.rocket.mass.empty,
-              f.shape == FinShape::clipped_delta ? f.size : f.span, 1.0};
+              f.shape == FinShape::clipped_delta ? f.size : f.span, 1.0, config.rail.elevation};
   const VariableRange* ranges[3] = {&o.impulse, &o.empty_mass, &o.fin_size};
   for (int i = 0; i < 3; ++i) {
     lo_[i] = ranges[i]->min;
@@ -218,6 +218,14 @@ DesignProblem::DesignProblem(const Config& config, ProblemOptions options)
                        (f.flush_aft ? "the nose" : "past the aft end"));
       hi_[2] = fit;
     }
+  }
+  // The rail elevation, when configured: the 2DOF, its rail exit and the wind cases are flown at
+  // the chosen elevation (design_config), so a steeper rail buys apogee at its true price.
+  lo_[4] = hi_[4] = nominal_[4];
+  if (o.elevation) {
+    lo_[4] = o.elevation->min;
+    hi_[4] = o.elevation->max;
+    free_.push_back(4);
   }
   lo_[3] = 0.0;
   hi_[3] = 1.0;
@@ -290,7 +298,8 @@ bool DesignProblem::is_free(int i) const {
 }
 
 std::vector<std::string> DesignProblem::free_names() const {
-  static const char* names[4] = {"impulse", "empty_mass", "fin_size", "cg_travel_factor"};
+  static const char* names[5] = {"impulse", "empty_mass", "fin_size", "cg_travel_factor",
+                                 "elevation"};
   std::vector<std::string> out;
   for (int i : free_) out.push_back(names[i]);
   return out;
@@ -312,7 +321,8 @@ std::vector<double> DesignProblem::upper() const {
 }
 
 std::vector<double> DesignProblem::scaled(const DesignPoint& p) const {
-  const std::array<double, 4> v{p.impulse, p.empty_mass, p.fin_size, p.cg_travel_factor};
+  const std::array<double, 5> v{p.impulse, p.empty_mass, p.fin_size, p.cg_travel_factor,
+                                p.elevation > 0.0 ? p.elevation : nominal_[4]};
   std::vector<double> z;
   for (int i : free_) {
     z.push_back(
@@ -324,7 +334,7 @@ std::vector<double> DesignProblem::scaled(const DesignPoint& p) const {
 }
 
 std::vector<double> DesignProblem::start() const {
-  DesignPoint p{nominal_[0], nominal_[1], nominal_[2], 1.0};
+  DesignPoint p{nominal_[0], nominal_[1], nominal_[2], 1.0, nominal_[4]};
   if (options_.start) p = *options_.start;
   std::vector<double> z = scaled(p);
   if (extras() == 0) return z;
@@ -355,11 +365,12 @@ std::vector<double> DesignProblem::start() const {
 }
 
 DesignPoint DesignProblem::point(const std::vector<double>& z) const {
-  std::array<double, 4> v = nominal_;
+  std::array<double, 5> v = nominal_;
   if (options_.start) {
     // Variables the problem does not free stay where the start put them.
-    v = {options_.start->impulse, options_.start->empty_mass, options_.start->fin_size,
-         options_.start->cg_travel_factor};
+    const DesignPoint& s = *options_.start;
+    v = {s.impulse, s.empty_mass, s.fin_size, s.cg_travel_factor,
+         s.elevation > 0.0 ? s.elevation : nominal_[4]};
   }
   for (std::size_t k = 0; k < free_.size(); ++k) {
     const std::size_t i = static_cast<std::size_t>(free_[k]);
@@ -368,7 +379,7 @@ DesignPoint DesignProblem::point(const std::vector<double>& z) const {
     v[i] = lo_[i] + std::clamp(z[k], 0.0, 1.0) * (hi_[i] - lo_[i]);
   }
   if (!config_.motor_spec.designable()) v[0] = nominal_[0];
-  return {v[0], v[1], v[2], v[3]};
+  return {v[0], v[1], v[2], v[3], v[4]};
 }
 
 Config DesignProblem::design_config(const DesignPoint& p) const {
@@ -404,6 +415,7 @@ Config DesignProblem::design_config(const DesignPoint& p) const {
     }
   }
   c.rocket.mass.empty = p.empty_mass;
+  if (p.elevation > 0.0) c.rail.elevation = p.elevation;
   FinConfig& f = c.rocket.fins;
   if (f.shape == FinShape::clipped_delta) {
     f.size = p.fin_size;

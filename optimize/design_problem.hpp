@@ -22,13 +22,15 @@
 
 namespace caliber {
 
-/// A design: the three variables, SI, and the what-if factor of the CG's travel (1 = the mass
-/// model's; only the requirement derivation changes it).
+/// A design: the three variables, SI, the what-if factor of the CG's travel (1 = the mass
+/// model's; only the requirement derivation changes it) and the rail elevation (a variable when
+/// optimization.elevation is given).
 struct DesignPoint {
   double impulse = 0.0;     ///< [N s]
   double empty_mass = 0.0;  ///< [kg]
   double fin_size = 0.0;    ///< [m]
   double cg_travel_factor = 1.0;
+  double elevation = 0.0;  ///< [rad] rail elevation; 0: the configuration's rail.elevation
 };
 
 /// What one design does.
@@ -171,9 +173,10 @@ class DesignProblem {
   Config design_config(const DesignPoint& p) const;
 
   /// Names of the variables the problem frees ("impulse", "empty_mass", "fin_size",
-  /// "cg_travel_factor").
+  /// "elevation", "cg_travel_factor").
   std::vector<std::string> free_names() const;
-  /// Bounds [SI] of design variable i (0 impulse, 1 empty mass, 2 fin size, 3 CG factor).
+  /// Bounds [SI] of design variable i (0 impulse, 1 empty mass, 2 fin size, 3 CG factor,
+  /// 4 rail elevation).
   double lower_bound(int i) const { return lo_[static_cast<std::size_t>(i)]; }
   double upper_bound(int i) const { return hi_[static_cast<std::size_t>(i)]; }
   /// Whether design variable i is free.
@@ -198,8 +201,9 @@ class DesignProblem {
   Config config_;
   ProblemOptions options_;
   std::vector<Requirement> requirements_;
-  std::vector<int> free_;  // indices 0 impulse, 1 mass, 2 fin size, 3 CG-travel factor
-  std::array<double, 4> lo_{}, hi_{}, nominal_{};
+  // indices 0 impulse, 1 mass, 2 fin size, 3 CG-travel factor, 4 rail elevation
+  std::vector<int> free_;
+  std::array<double, 5> lo_{}, hi_{}, nominal_{};
   double nominal_liftoff_mass_ = 0.0;  // [kg]
   double margin_mach_ = 0.0;           // highest Mach of the linear CP curve
   double structure_floor_ = 0.0;       // [kg] see DesignEvaluation::structure_slack

@@ -437,6 +437,12 @@ ReportTable robust_comparison_table(const RobustComparison& r, const Display& d)
            r.robust.point.empty_mass);
   variable("fin size D", Quantity::length, d.si() ? "%.4f" : "%.3f", r.nominal.point.fin_size,
            r.robust.point.fin_size);
+  if (r.elevation_free()) {
+    variable("rail elevation", Quantity::angle, "%.2f", r.nominal.point.elevation,
+             r.robust.point.elevation);
+  }
+  variable("nominal apogee (2DOF)", Quantity::length, "%.1f", r.nominal.nominal_apogee,
+           r.robust.nominal_apogee);
   const std::size_t nr = r.requirement_names.size();
   const auto level = [&](std::size_t i) -> std::string {
     for (const ChanceConstraint& k : r.levels) {

@@ -217,6 +217,11 @@ RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
   RobustDesignSide side;
   side.point = x;
   side.in_loop = p.estimate(x, width, threads);
+  try {
+    side.nominal_apogee = p.design().evaluate(x).flight.apogee;
+  } catch (const SimulationError&) {
+    // No nominal flight: the apogee stays NaN and is printed so.
+  }
   side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads, side.fresh_apogees);
   const Probability& f = all_together(side.fresh);
   const double loop = side.in_loop.all().estimate;
@@ -243,6 +248,8 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
   for (std::size_t i = 0; i < p.graded().size(); ++i)
     r.requirement_names.push_back(p.graded().name(i));
   r.free_names = p.design().free_names();
+  r.apogee_target = c.requirements.apogee;
+  r.apogee_tolerance = c.requirements.apogee_tolerance;
   r.objective = c.optimization.objective;
   r.levels = p.chance();
   r.chance = !r.levels.empty();
@@ -348,6 +355,20 @@ std::string format_robust_text(const RobustComparison& r, const Display& d) {
   variable("empty mass", Q::mass, "%.3f", r.nominal.point.empty_mass, r.robust.point.empty_mass);
   variable("fin size D", Q::length, d.si() ? "%.4f" : "%.3f", r.nominal.point.fin_size,
            r.robust.point.fin_size);
+  if (r.elevation_free()) {
+    variable("rail elevation", Q::angle, "%.2f", r.nominal.point.elevation,
+             r.robust.point.elevation);
+  }
+  variable("nominal apogee (2DOF)", Q::length, "%.1f", r.nominal.nominal_apogee,
+           r.robust.nominal_apogee);
+  {
+    const double off = r.aim_offset();
+    out << "  the " << name << " aims " << (off >= 0.0 ? "+" : "")
+        << d.with_unit("%.1f", std::abs(off), Q::length) << (off >= 0.0 ? " above" : " below")
+        << " the apogee band's centre (" << d.with_unit("%.1f", r.apogee_target, Q::length)
+        << " +- " << d.with_unit("%.1f", r.apogee_tolerance, Q::length)
+        << "): its nominal 2DOF flight, no uncertainty\n";
+  }
   const auto block = [&](const std::string& title, auto&& of) {
     out << "  " << title << "\n";
     for (std::size_t i = 0; i <= r.requirement_names.size(); ++i) {
@@ -438,13 +459,16 @@ std::string robust_json(const RobustComparison& r) {
     for (const RequirementProbability& p : d.fresh.probabilities) {
       fresh[p.name] = interval(p.probability);
     }
-    return JsonObject{{"total_impulse_Ns", json_number(d.point.impulse)},
-                      {"empty_mass_kg", json_number(d.point.empty_mass)},
-                      {"fin_size_m", json_number(d.point.fin_size)},
-                      {"in_loop", std::move(loop)},
-                      {"fresh", std::move(fresh)},
-                      {"fresh_failed", d.fresh.failed},
-                      {"in_loop_outside_fresh_interval", d.disagrees}};
+    JsonObject out{{"total_impulse_Ns", json_number(d.point.impulse)},
+                   {"empty_mass_kg", json_number(d.point.empty_mass)},
+                   {"fin_size_m", json_number(d.point.fin_size)},
+                   {"in_loop", std::move(loop)},
+                   {"fresh", std::move(fresh)},
+                   {"fresh_failed", d.fresh.failed},
+                   {"in_loop_outside_fresh_interval", d.disagrees}};
+    if (r.elevation_free()) out["rail_elevation_deg"] = json_number(rad_to_deg(d.point.elevation));
+    out["nominal_apogee_m"] = json_number(d.nominal_apogee);
+    return out;
   };
   JsonObject search{
       {"solver", r.chance ? r.chance_solution.search.solver : r.solution.search.solver},
@@ -465,7 +489,10 @@ std::string robust_json(const RobustComparison& r) {
       {"candidates", search["candidates"]},
       {"seconds", json_number(r.seconds)},
       {"nominal", side(r.nominal)},
-      {"robust", side(r.robust)}};
+      {"robust", side(r.robust)},
+      {"apogee_band_m",
+       {{"centre", json_number(r.apogee_target)}, {"half_width", json_number(r.apogee_tolerance)}}},
+      {"aim_offset_m", json_number(r.aim_offset())}};
   if (r.chance) {
     JsonObject levels = JsonObject::object();
     for (const ChanceVerdict& v : chance_verdicts(r)) {
@@ -696,8 +723,11 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats, const Displ
       << v("%.4f", fins.tip_chord, Q::length) << ", span " << v("%.4f", fins.span, Q::length)
       << ", sweep length " << v("%.4f", fins.sweep_length, Q::length) << u(Q::length) << ", "
       << fins.count << " fins"
-      << (e.fin_mass > 0 ? ", " + d.with_unit("%.3f", e.fin_mass, Q::mass) : "")
-      << ")\n\n2DOF flight at the design\n"
+      << (e.fin_mass > 0 ? ", " + d.with_unit("%.3f", e.fin_mass, Q::mass) : "") << ")\n"
+      << (o.elevation ? "  rail elevation       " + f("%10.2f", rad_to_deg(e.point.elevation)) +
+                            " deg (optimization.elevation)\n"
+                      : std::string())
+      << "\n2DOF flight at the design\n"
       << "  apogee " << d.with_unit("%.1f", e.flight.apogee, Q::length) << ", max speed "
       << d.with_unit("%.1f", e.flight.max_speed, Q::speed) << ", max Mach "
       << f("%.3f", e.flight.max_mach) << ", max acceleration "

@@ -1,6 +1,7 @@
 #pragma once
 // The requirement-derivation and optimization commands. Each study is computed into a result
 // struct; the printed text, the CSV files and the gnuplot script are rendered from it.
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -79,6 +80,9 @@ struct RobustDesignSide {
   std::vector<double> fresh_apogees;
   /// The in-loop P(all) lies outside the fresh run's Wilson interval.
   bool disagrees = false;
+  /// [m above the site] the apogee of the design's nominal 2DOF flight (no uncertainty; the
+  /// optimizer's, DesignProblem::evaluate): where the design aims. NaN when it cannot fly.
+  double nominal_apogee = NAN;
 };
 
 /// The max-probability objective (issue 15): the nominal optimum (min-impulse, every
@@ -100,9 +104,17 @@ struct RobustComparison {
   /// The uncertainty model's origin, for the text: "the monte_carlo section", or the
   /// framework's study when the design file has none.
   std::string study_source = "the monte_carlo section";
-  std::vector<std::string> requirement_names;  ///< McRequirements order
+  std::vector<std::string> requirement_names;          ///< McRequirements order
+  double apogee_target = 0.0, apogee_tolerance = 0.0;  ///< [m] the band: centre, half width
+  /// [m] how far the robust design's nominal apogee lies above the band's centre (the "aim
+  /// off-centre" lever: with impulse free, max-probability chooses it).
+  double aim_offset() const { return robust.nominal_apogee - apogee_target; }
   std::vector<std::string> free_names;
   double seconds = 0.0;  ///< [s] the search and both re-checks
+  /// Whether the rail elevation is one of the variables (optimization.elevation).
+  bool elevation_free() const {
+    return std::find(free_names.begin(), free_names.end(), "elevation") != free_names.end();
+  }
 };
 
 /// The comparison of the max-probability objective from the nominal optimum `nominal`: the

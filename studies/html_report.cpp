@@ -251,6 +251,11 @@ ReportTable design_variables_table(const DesignJob& job) {
             row("fin span", "%.4f", fins.span, Q::length, "from D"),
             row("fin sweep length", "%.4f", fins.sweep_length, Q::length, "from D"),
             {"fin count", std::to_string(fins.count), "", "fixed"}};
+  if (job.design.optimization.elevation) {
+    t.rows.push_back(row("rail elevation", "%.2f",
+                         e.point.elevation > 0.0 ? e.point.elevation : job.design.rail.elevation,
+                         Q::angle, note("elevation")));
+  }
   return t;
 }
 

@@ -5,6 +5,7 @@
 // against its nominal optimum in a fresh Monte Carlo with another seed.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -14,9 +15,11 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/random.hpp"
+#include "lib/core/units.hpp"
 #include "lib/io/config.hpp"
 #include "optimize/robust.hpp"
 #include "optimize/solvers.hpp"
+#include "sim/flight2d.hpp"
 #include "studies/design_report.hpp"
 #include "studies/design_study.hpp"
 #include "studies/html_report.hpp"
@@ -484,13 +487,15 @@ TEST_CASE("robust: the report's comparison table and overlaid apogee histograms"
   REQUIRE(t.header.size() == 3);
   CHECK(t.rows[0][1] == format_fixed("%.1f", r.nominal.point.impulse));
   CHECK(t.rows[0][2] == format_fixed("%.1f", r.robust.point.impulse));
-  // 3 variables, then in the loop and fresh, each requirement and all together.
+  // 3 variables and the nominal apogee, then in the loop and fresh, each requirement and all
+  // together.
   const std::size_t nr = r.requirement_names.size();
-  REQUIRE(t.rows.size() == 3 + 2 * (nr + 1));
+  REQUIRE(t.rows.size() == 4 + 2 * (nr + 1));
+  CHECK(t.rows[3][2] == format_fixed("%.1f", r.robust.nominal_apogee));
   const Probability fa = r.robust.fresh.probabilities[nr].probability;
-  CHECK_THAT(t.rows[3 + 2 * nr + 1][2], Contains(format_fixed("%.1f %%", 100 * fa.estimate)) &&
+  CHECK_THAT(t.rows[4 + 2 * nr + 1][2], Contains(format_fixed("%.1f %%", 100 * fa.estimate)) &&
                                             Contains(format_fixed("%.1f", 100 * fa.low)));
-  CHECK_THAT(t.rows[3 + 2 * nr + 1][0], Contains("fresh 6DOF") && Contains("seed 5"));
+  CHECK_THAT(t.rows[4 + 2 * nr + 1][0], Contains("fresh 6DOF") && Contains("seed 5"));
   for (const auto* d : {&r.nominal, &r.robust})
     CHECK(static_cast<long>(d->fresh_apogees.size()) + d->fresh.failed == 60);
   const std::string svg = robust_apogee_histogram_svg(r, c.requirements, 20);
@@ -596,4 +601,118 @@ TEST_CASE("chance constraints: the objective they minimise", "[robust][chance]")
   heavier.empty_mass += 1.0;  // the ballast takes it: the loaded mass grows by 1 kg
   const double m0 = c.mass_model().loaded().mass;
   CHECK(pm.objective(heavier) == Approx((m0 + 1.0) / m0 + tie).epsilon(1e-9));
+}
+
+// --- The rail elevation as a variable and the aimed apogee ------------------------------------
+
+TEST_CASE("robust: the rail elevation as a variable of max-probability", "[robust][elevation]") {
+  // The second rocket (a 4 m/s wind) with the framework's study: the fixed-elevation optimum
+  // (rail.elevation 85 deg) against the search with the elevation free in [80, 88] deg from it.
+  // The common samples are the same streams for both problems, so the ranged problem counts the
+  // fixed optimum exactly as the fixed one does; the ranged search starts there.
+  const int n = 200;
+  const Config fixed = second_with_study(n);
+  Config ranged = fixed;
+  ranged.optimization.elevation = VariableRange{deg_to_rad(80.0), deg_to_rad(88.0)};
+  Config nominal_config = fixed;
+  nominal_config.optimization.objective = Objective::min_impulse;
+  const DesignSolution nominal = solve_requirements(nominal_config, SolverKind::slsqp);
+  REQUIRE(nominal.feasible);
+  const ProbabilityProblem pf(fixed), pr(ranged);
+  CHECK(pr.design().free_names().back() == "elevation");
+  const RobustSolution rf = solve_max_probability(pf, nominal.result.point, SolverKind::cobyla, 2);
+  CHECK(rf.point.elevation == fixed.rail.elevation);
+  const ProbabilityEstimate same = pr.estimate(rf.point, rf.estimate.width, 2);
+  CHECK(same.met_all == rf.estimate.met_all);
+  CHECK(same.smooth == rf.estimate.smooth);
+  const RobustSolution rr = solve_max_probability(pr, rf.point, SolverKind::cobyla, 2);
+  INFO("fixed " << rf.estimate.met_all << "/" << n << ", ranged " << rr.estimate.met_all << "/" << n
+                << " at " << rad_to_deg(rr.point.elevation) << " deg");
+  CHECK(rr.point.elevation >= deg_to_rad(80.0));
+  CHECK(rr.point.elevation <= deg_to_rad(88.0));
+  // It can only do as well or better, up to the solver's tolerance: the search maximises the
+  // surrogate at the narrowest width (0.02 of each margin's scale), not the count, and ends
+  // within its ftol of 0.1/n; at the optimum the surrogate and the count differ by the samples
+  // within ~0.02 of a band edge, of order one sample in a few hundred (2 of 200 allowed).
+  CHECK(rr.estimate.smooth >= rf.estimate.smooth - 0.1 / n);
+  CHECK(rr.estimate.met_all >= rf.estimate.met_all - 2);
+  // The samples fly the chosen elevation: the design file says so.
+  CHECK(pr.sample_design(rr.point).rail.elevation == rr.point.elevation);
+  // Bit-identical for 1 and 2 threads.
+  const RobustSolution r1 = solve_max_probability(pr, rf.point, SolverKind::cobyla, 1);
+  CHECK(r1.point.elevation == rr.point.elevation);
+  CHECK(r1.point.impulse == rr.point.impulse);
+  CHECK(r1.point.empty_mass == rr.point.empty_mass);
+  CHECK(r1.point.fin_size == rr.point.fin_size);
+  CHECK(r1.estimate.smooth == rr.estimate.smooth);
+  CHECK(r1.estimate.met_all == rr.estimate.met_all);
+}
+
+TEST_CASE("robust: the nominal problem flies the chosen elevation", "[robust][elevation]") {
+  // The 2DOF at the design is flown at the elevation the point carries (the rail exit and the
+  // wind case with it): a steeper rail reaches higher, as a vertical flight is the highest.
+  Config c = load_config_file(kSecond);
+  c.optimization.elevation = VariableRange{deg_to_rad(80.0), deg_to_rad(88.0)};
+  const DesignProblem p(c);
+  DesignPoint x = p.point(p.start());
+  x.elevation = deg_to_rad(80.0);
+  const DesignEvaluation low = p.evaluate(x);
+  x.elevation = deg_to_rad(88.0);
+  const DesignEvaluation high = p.evaluate(x);
+  CHECK(high.flight.apogee > low.flight.apogee);
+  // The same flight as the design file's own 2DOF (caliber sim) at that elevation.
+  CHECK(high.flight.apogee == Approx(fly_2dof(p.design_config(x)).result.apogee).epsilon(1e-9));
+  CHECK(p.scaled(x).back() == Approx(1.0));
+}
+
+TEST_CASE("robust: optimization.elevation in the file", "[robust][elevation][config]") {
+  const Config c = load_config_text(second_with("  elevation: {min: 80 deg, max: 88 deg}\n"),
+                                    "second_rocket.yaml",
+                                    std::string(CALIBER_SOURCE_DIR) + "/tests/data/design");
+  REQUIRE(c.optimization.elevation);
+  CHECK(c.optimization.elevation->min == Approx(deg_to_rad(80.0)).epsilon(1e-15));
+  CHECK(c.optimization.elevation->max == Approx(deg_to_rad(88.0)).epsilon(1e-15));
+  // Absent by default: nothing changes for files without it.
+  CHECK(!load_config_file(kSecond).optimization.elevation);
+  CHECK(DesignProblem(load_config_file(kSecond)).free_names().size() == 3);
+  // Errors name the file, the line and the key.
+  CHECK_THAT(load_error(second_with("  elevation: {min: 88 deg, max: 80 deg}\n")),
+             Contains("second_rocket.yaml:") && Contains("optimization.elevation.max") &&
+                 Contains("greater than min"));
+  CHECK_THAT(load_error(second_with("  elevation: {min: 80 deg, max: 95 deg}\n")),
+             Contains("optimization.elevation.max") && Contains("90"));
+  CHECK_THAT(load_error(second_with("  elevation: {min: 0 deg, max: 85 deg}\n")),
+             Contains("optimization.elevation.min"));
+  CHECK_THAT(load_error(second_with("  elevation: {min: 80 deg}\n")),
+             Contains("optimization.elevation.max"));
+}
+
+TEST_CASE("robust: the comparison prints where each design aims", "[robust][elevation]") {
+  // The nominal apogee (2DOF, no uncertainty) of both designs and the robust design's offset
+  // from the band's centre. Reference: the design file's own 2DOF flight (caliber sim); the
+  // nominal optimum (min-impulse, the apogee an equality) aims at the centre itself.
+  Config c = small_comparison_config();
+  c.optimization.elevation = VariableRange{deg_to_rad(80.0), deg_to_rad(88.0)};
+  const RobustComparison r = small_comparison(c);
+  const ProbabilityProblem p(c);
+  const double flown = fly_2dof(p.sample_design(r.robust.point)).result.apogee;
+  CHECK(r.robust.nominal_apogee == Approx(flown).epsilon(1e-9));
+  CHECK(r.nominal.nominal_apogee ==
+        Approx(fly_2dof(p.sample_design(r.nominal.point)).result.apogee).epsilon(1e-9));
+  // slsqp holds the apogee equality to 1e-6 of the tolerance (150 m)
+  CHECK(r.nominal.nominal_apogee == Approx(3048.0).margin(1e-3));
+  CHECK(r.aim_offset() == Approx(flown - 3048.0).epsilon(1e-12));
+  const std::string text = format_robust_text(r);
+  char expect[64];
+  std::snprintf(expect, sizeof expect, "%.1f", flown);
+  CHECK_THAT(text, Contains("nominal apogee (2DOF) [m]") && Contains(expect));
+  std::snprintf(expect, sizeof expect, "%.1f m %s the apogee band's centre", std::abs(flown - 3048),
+                flown >= 3048 ? "above" : "below");
+  CHECK_THAT(text, Contains(expect) && Contains("rail elevation [deg]"));
+  const nlohmann::json j = nlohmann::json::parse(robust_json(r));
+  CHECK(j["robust"]["nominal_apogee_m"].get<double>() == r.robust.nominal_apogee);
+  CHECK(j["aim_offset_m"].get<double>() == r.aim_offset());
+  CHECK(j["robust"]["rail_elevation_deg"].get<double>() == rad_to_deg(r.robust.point.elevation));
+  CHECK(r.robust.point.elevation >= deg_to_rad(80.0));
+  CHECK(r.robust.point.elevation <= deg_to_rad(88.0));
 }

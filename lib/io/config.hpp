@@ -396,6 +396,9 @@ struct OptimizationConfig {
   VariableRange impulse;     ///< [N s]
   VariableRange empty_mass;  ///< [kg]
   VariableRange fin_size;    ///< [m] clipped-delta D (trapezoidal: the span, all dimensions scaled)
+  /// [rad] bounds of the rail elevation when it is a design variable (absent: rail.elevation
+  /// stays as given).
+  std::optional<VariableRange> elevation;
   /// [m/s] cross wind of the launch-wind check reported at the design (the framework's 5 m/s
   /// case); the requirement itself is requirements.min_launch_wind.
   double design_wind = 0.0;

@@ -934,6 +934,21 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o, const Requir
                       describe_range(v, r, Quantity::length, "m", "half the design's",
                                      "twice the design's");
                     });
+  optional_section(v,
+                   {"elevation",
+                    "bounds of the rail elevation as a design variable (absent: rail.elevation "
+                    "stays as given)"},
+                   o.elevation, [](ConfigVisitor& v, VariableRange& r) {
+                     // As rail.elevation: above the horizon, at most vertical.
+                     v.quantity({"min", "lowest rail elevation", Quantity::angle, "deg",
+                                 positive(deg_to_rad(90.0))},
+                                r.min, std::nullopt);
+                     v.quantity({"max", "highest rail elevation", Quantity::angle, "deg",
+                                 positive(deg_to_rad(90.0))},
+                                r.max, std::nullopt);
+                     // A fixed elevation is rail.elevation: a range of none is no variable.
+                     v.require(r.max > r.min, "max", "must be greater than min");
+                   });
   v.computed_quantity({"design_wind",
                        "cross wind of the launch-wind check reported at the design (the "
                        "requirement is requirements.min_launch_wind)",
