@@ -678,7 +678,10 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats, const Displ
   const OptimizationConfig& o = s.optimization;
   const SolverResult& sol = s.solution.result;
   const DesignEvaluation& e = s.evaluation;
-  const FinConfig& fins = s.design.rocket.fins;
+  // This section is the nominal optimum's; with a robust or chance-constrained design,
+  // s.design is that design (compared at the end) and its fins are not these.
+  const Config& shown = s.robust ? s.nominal_design : s.design;
+  const FinConfig& fins = shown.rocket.fins;
   static const char* objectives[] = {"minimum total impulse", "minimum lift-off mass",
                                      "robust centre",
                                      "highest probability of meeting every requirement"};
@@ -699,7 +702,7 @@ std::string format_optimize_text(const OptimizeStudy& s, bool stats, const Displ
   }
   out << "  free variables:";
   for (const auto& n : s.free_names) out << " " << n;
-  const MotorConfig& motor = s.design.motor_spec;
+  const MotorConfig& motor = shown.motor_spec;
   const std::string motor_file = std::filesystem::path(motor.file).filename().string();
   out << "\n\ndesign\n  motor                " << [&]() -> std::string {
     if (motor.file.empty()) return "constant thrust, to be designed (impulse a variable)";

@@ -268,6 +268,15 @@ TEST_CASE("robust: a design file without an uncertainty model optimizes under th
                  Contains("empty mass [lb]") &&
                  Contains(format_fixed("%.3f", s.robust->robust.point.empty_mass / 0.45359237)));
   CHECK_THAT(imperial, !Contains("[N s]") && !Contains("[kg]"));
+  // The design section is the nominal optimum's: its fin size D and the fins of that size, not
+  // the robust design's (they were mixed before).
+  const std::string text = format_optimize_text(s, false, Display());
+  const std::string nominal_root = format_fixed("%.4f", s.nominal_design.rocket.fins.root_chord);
+  const std::string robust_root = format_fixed("%.4f", s.design.rocket.fins.root_chord);
+  CHECK_THAT(text, Contains(format_fixed("%10.4f", s.evaluation.point.fin_size) + " m (root " +
+                            nominal_root));
+  REQUIRE(nominal_root != robust_root);  // else this check could not tell them apart
+  CHECK_THAT(text, !Contains("(root " + robust_root));
 }
 
 TEST_CASE("robust: the second rocket's robust design beats its nominal optimum", "[robust]") {
