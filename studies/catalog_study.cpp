@@ -141,6 +141,35 @@ std::string verdict(const CatalogCandidate& c) {
   return c.verified ? "meets every requirement (2DOF and 6DOF)" : "meets every requirement (2DOF)";
 }
 
+// objective max-probability: the best motors that meet every requirement (2DOF and 6DOF) each
+// get their max-probability design from their nominal optimum, on the same common samples, and
+// are ranked among themselves on the count of samples meeting everything (then the smoothed
+// estimate, then the name: the same order for any thread count). One motor after the other:
+// each search uses every thread.
+void rank_by_probability(const Config& design, CatalogStudy& s, int threads) {
+  std::string source;
+  const Config model = with_uncertainty_model(design, source);
+  const int top = std::min(design.motor_spec.catalog->top, static_cast<int>(s.ranked.size()));
+  int meeting = 0;
+  while (meeting < top && meets(s.ranked[static_cast<std::size_t>(meeting)])) ++meeting;
+  for (int i = 0; i < meeting; ++i) {
+    CatalogCandidate& c = s.ranked[static_cast<std::size_t>(i)];
+    const ProbabilityProblem p(with_catalog_motor(model, c.motor));
+    const RobustSolution r = solve_max_probability(p, c.study.solution.result.point,
+                                                   design.optimization.solver, threads);
+    c.probability = r.estimate;
+    c.probability_point = r.point;
+  }
+  std::stable_sort(s.ranked.begin(), s.ranked.begin() + meeting,
+                   [](const CatalogCandidate& a, const CatalogCandidate& b) {
+                     if (a.probability->met_all != b.probability->met_all)
+                       return a.probability->met_all > b.probability->met_all;
+                     if (a.probability->smooth != b.probability->smooth)
+                       return a.probability->smooth > b.probability->smooth;
+                     return better(a, b);
+                   });
+}
+
 }  // namespace
 
 std::string motor_fit_problem(const Config& design, const MotorCatalogConfig& k,
@@ -173,11 +202,28 @@ CatalogStudy compute_catalog_study(const Config& design, int threads, const Prog
   if (!design.motor_spec.catalog) {
     throw InputError(design.name + ": no motor.catalog section: nothing to choose from");
   }
-  if (design.optimization.objective == Objective::max_probability) {
+  if (design.optimization.chance_constraints.any()) {
     throw InputError(design.name +
-                     ": optimization.objective max-probability is not available in the "
-                     "catalog search (it flies every catalog motor nominally); choose "
-                     "min-impulse, min-liftoff-mass or robust");
+                     ": optimization.chance_constraints are not available in the catalog "
+                     "search; choose a motor with the search (max-probability ranks the best "
+                     "ones by probability), then give it as motor.file");
+  }
+  const bool by_probability = design.optimization.objective == Objective::max_probability;
+  if (by_probability) {
+    // The nominal search ranks and verifies for the lowest impulse; the probability pass below
+    // then re-ranks the best ones. The uncertainty model is checked before any flight.
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string source;
+    const ProbabilityProblem check(with_uncertainty_model(design, source));
+    Config nominal = design;
+    nominal.optimization.objective = Objective::min_impulse;
+    CatalogStudy s = compute_catalog_study(nominal, threads, progress);
+    s.objective = Objective::max_probability;
+    s.probability_source = source;
+    s.probability_samples = check.study().samples;
+    rank_by_probability(design, s, threads);
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
   }
   const MotorCatalogConfig& k = *design.motor_spec.catalog;
   const auto t0 = std::chrono::steady_clock::now();
@@ -268,7 +314,11 @@ std::string format_catalog_text(const CatalogStudy& s, const Display& d) {
       << " of them too weak for the band by an energy bound; the others flown as they are "
          "(never rescaled) with empty mass and fin size optimized; ranked: requirements met "
          "first, then "
-      << objectives[static_cast<int>(s.objective)] << "; " << f("%.1f", s.seconds) << " s\n";
+      << (s.objective == Objective::max_probability
+              ? std::string("lowest total impulse, the best ones then on their probability "
+                            "(below)")
+              : std::string(objectives[static_cast<int>(s.objective)]))
+      << "; " << f("%.1f", s.seconds) << " s\n";
   if (!s.skipped.empty()) {
     out << "  " << s.skipped.size() << " catalog file(s) skipped:\n";
     for (const SkippedFile& k : s.skipped) out << "    " << k.message << "\n";
@@ -303,6 +353,24 @@ std::string format_catalog_text(const CatalogStudy& s, const Display& d) {
         << (std::isnan(c.apogee_6dof) ? std::string(15, ' ')
                                       : v("%15.1f", c.apogee_6dof, Q::length))
         << "  " << verdict(c) << "\n";
+  }
+  if (s.objective == Objective::max_probability) {
+    out << "\n  P(every requirement) at each motor's max-probability design (empty mass, fin size"
+           " optimized again), "
+        << s.probability_samples << " common 2DOF samples of " << s.probability_source
+        << "; the best motors meeting every requirement, ranked on it:\n";
+    bool any = false;
+    for (const CatalogCandidate& c : s.ranked) {
+      if (!c.probability) continue;
+      any = true;
+      const Probability p = c.probability->all();
+      std::string name = c.motor.designation;
+      name.resize(std::max<std::size_t>(name.size(), 17), ' ');
+      out << "    " << name << f("%6.1f", 100 * p.estimate) << " % [" << f("%.1f", 100 * p.low)
+          << ", " << f("%.1f", 100 * p.high) << "] (" << c.probability->met_all << " of "
+          << c.probability->samples << ")\n";
+    }
+    if (!any) out << "    none: no motor among the best meets every requirement nominally\n";
   }
   if (!s.unfit.empty()) {
     out << "\n  " << s.unfit.size() << " matching motor(s) do not fit:\n";
@@ -347,6 +415,7 @@ std::string catalog_ranking_csv(const CatalogStudy& s) {
             "requirements_missed",
             "violation",
             "error",
+            "p_all_in_loop",
             "file"});
   int rank = 0;
   for (const CatalogCandidate& c : s.ranked) {
@@ -366,6 +435,12 @@ std::string catalog_ranking_csv(const CatalogStudy& s) {
       for (int i = 0; i < 8; ++i) w.empty();
       w.empty().empty().text("false").integer(c.failed).number(c.violation);
       w.text(c.error.empty() ? c.unreachable : c.error);
+    }
+    // objective max-probability: P(every requirement) at the motor's robust design.
+    if (c.probability) {
+      w.number(c.probability->all().estimate);
+    } else {
+      w.empty();
     }
     w.text(m.file).end_row();
   }

@@ -6,6 +6,7 @@
 // how far they miss. The best ones are checked again with the 6DOF verification loop.
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "lib/core/progress.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/motor_catalog.hpp"
+#include "optimize/robust.hpp"
 #include "studies/design_study.hpp"
 
 namespace caliber {
@@ -33,6 +35,10 @@ struct CatalogCandidate {
   int failed = 0;            ///< requirements missed
   double violation = 0.0;    ///< sum of the misses, each in its tolerance or band width
   double score = 0.0;        ///< the objective among the candidates that meet everything
+  /// objective max-probability: P(every requirement) in the loop at this motor's robust design
+  /// (the best ones that meet every requirement nominally; optimize/robust.hpp).
+  std::optional<ProbabilityEstimate> probability;
+  DesignPoint probability_point;  ///< that design (with `probability`)
 };
 
 struct CatalogStudy {
@@ -45,6 +51,10 @@ struct CatalogStudy {
   std::vector<CatalogCandidate> ranked;  ///< fitted motors, best first
   std::vector<CatalogCandidate> unfit;   ///< matching motors the airframe cannot take
   Objective objective = Objective::min_impulse;
+  /// objective max-probability: the uncertainty model the best motors were ranked under, and
+  /// its common 2DOF samples per candidate.
+  std::string probability_source;
+  int probability_samples = 0;
   double seconds = 0.0;  ///< wall time of the search
   /// The best motor's design (empty ranked: none fits).
   const CatalogCandidate* best() const { return ranked.empty() ? nullptr : &ranked.front(); }
@@ -56,8 +66,12 @@ std::string motor_fit_problem(const Config& design, const MotorCatalogConfig& se
                               const CatalogMotor& motor);
 
 /// Runs the search of a design with a motor.catalog section on `threads` OpenMP threads (0:
-/// all). The same ranking for any thread count. Throws InputError when the design has no
-/// catalog section or the catalog folder cannot be read.
+/// all). The same ranking for any thread count. With objective max-probability the motors are
+/// optimized and verified for the lowest impulse first; then each of the best `top` that meets
+/// every requirement gets its max-probability design (empty mass, fin size, elevation when
+/// configured) on the common samples, and they are ranked on that P(every requirement).
+/// Chance constraints are refused (each motor would need its own chance-constrained search). Throws
+/// InputError when the design has no catalog section or the catalog folder cannot be read.
 /// `progress` hears of each candidate optimized (the 2DOF pass of all, then the 6DOF loop of the
 /// best `top`), from the loop's threads.
 CatalogStudy compute_catalog_study(const Config& design, int threads,

@@ -595,18 +595,29 @@ std::string robust_apogee_histogram_svg(const RobustComparison& r, const Require
   return s.str();
 }
 
+Config with_uncertainty_model(const Config& c, std::string& source) {
+  if (c.monte_carlo && (!c.monte_carlo->parameters.empty() || c.monte_carlo->aero_error)) {
+    source = "the monte_carlo section";
+    return c;
+  }
+  // Its samples and seed from the file's monte_carlo section when there is one.
+  Config with = c;
+  with.monte_carlo = default_robustness_study(c);
+  source = "the framework's \"" + with.monte_carlo->name +
+           "\" study (the design file has no monte_carlo parameters)";
+  return with;
+}
+
 OptimizeStudy compute_optimize_study(const Config& c, bool verify, int threads) {
   if (c.optimization.objective == Objective::max_probability ||
       c.optimization.chance_constraints.any()) {
     if (!c.monte_carlo || (c.monte_carlo->parameters.empty() && !c.monte_carlo->aero_error)) {
-      // No uncertainty model of its own: the framework's "everything" study about the design,
-      // as `caliber mc` and `caliber design` fly then (its samples and seed from the file's
-      // monte_carlo section when there is one). The designs written keep the file's section.
-      Config with = c;
-      with.monte_carlo = default_robustness_study(c);
+      // No uncertainty model of its own: the framework's, as `caliber mc` and `caliber design`
+      // fly then. The designs written keep the file's own section.
+      std::string source;
+      const Config with = with_uncertainty_model(c, source);
       OptimizeStudy s = compute_optimize_study(with, verify, threads);
-      s.robust->study_source = "the framework's \"" + with.monte_carlo->name +
-                               "\" study (the design file has no monte_carlo parameters)";
+      s.robust->study_source = source;
       s.design.monte_carlo = c.monte_carlo;
       s.nominal_design.monte_carlo = c.monte_carlo;
       return s;

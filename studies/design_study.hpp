@@ -175,6 +175,12 @@ struct OptimizeStudy {
 /// runs the 6DOF verification loop and gives the verdict of the 2DOF and 6DOF checks.
 /// With optimization.objective max-probability, the nominal optimum is solved with min-impulse
 /// and the robust design searched from it (compute_robust_comparison) on `threads` threads.
+/// The configuration a probabilistic objective (max-probability, chance constraints) flies: the
+/// design itself when its monte_carlo section varies something; else the design with the
+/// framework's "everything" study about it (studies/design_report.hpp), as `caliber mc` flies
+/// then. `source` says which, for the text ("the monte_carlo section", ...).
+Config with_uncertainty_model(const Config& design, std::string& source);
+
 OptimizeStudy compute_optimize_study(const Config& config, bool verify, int threads = 0);
 /// The printed report (design, flight, margin budget, requirements, diagnosis, verification).
 /// The printed result, values in `display`'s units (the verdict's in the units it was made in).

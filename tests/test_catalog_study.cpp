@@ -3,13 +3,16 @@
 // rescaled, and the motors closest to a motor to be designed.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/motor_catalog.hpp"
+#include "optimize/robust.hpp"
 #include "studies/catalog_study.hpp"
+#include "studies/design_study.hpp"
 
 using namespace caliber;
 
@@ -148,4 +151,64 @@ TEST_CASE("The catalog motors closest to a motor to be designed", "[catalog]") {
   CHECK(near[0].designation == "A");
   CHECK(near[1].designation == "B");
   CHECK(near[2].designation == "C");
+}
+
+TEST_CASE("max-probability with a catalog: the best motors ranked on their robust designs",
+          "[catalog][robust]") {
+  // Three 98 mm M motors of the shipped catalog near the example's impulse, each able to meet
+  // the requirements nominally; the robust pass gives each its max-probability design on the
+  // same common samples (optimize/robust.hpp) and the choice is the one that most often meets
+  // everything.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "caliber_test_catalog_probability";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path shipped = fs::path(CALIBER_SOURCE_DIR) / "examples/motors/catalog";
+  for (const char* f :
+       {"Cesaroni_7579M1520-P.eng", "Cesaroni_7545M1590-P.eng", "Cesaroni_8088M1790-P.eng"})
+    fs::copy_file(shipped / f, dir / f);
+  const Config design = toy_design({{"motor.catalog.folder", dir.string()},
+                                    {"motor.catalog.top", "3"},
+                                    {"optimization.objective", "max-probability"},
+                                    {"optimization.samples", "200"}});
+  const CatalogStudy s = compute_catalog_study(design, 2);
+  CHECK(s.objective == Objective::max_probability);
+  CHECK_THAT(s.probability_source, Catch::Contains("framework's \"everything\" study"));
+  CHECK(s.probability_samples == 200);
+  REQUIRE(s.ranked.size() == 3);
+  // Every motor that meets the requirements among the best has its probability; the order
+  // among them is the count meeting everything, highest first.
+  std::size_t with = 0;
+  while (with < s.ranked.size() && s.ranked[with].probability) ++with;
+  REQUIRE(with >= 2);
+  for (std::size_t i = 0; i < with; ++i) {
+    const CatalogCandidate& c = s.ranked[i];
+    CHECK(c.probability->samples == 200);
+    if (i > 0) CHECK(s.ranked[i - 1].probability->met_all >= c.probability->met_all);
+    // The count is that of the motor's own design on the common samples: the same number from
+    // a new problem at the same point.
+    std::string source;
+    const ProbabilityProblem p(with_catalog_motor(with_uncertainty_model(design, source), c.motor));
+    CHECK(p.estimate(c.probability_point, c.probability->width, 1).met_all ==
+          c.probability->met_all);
+    // A catalog motor is flown as it is: its impulse is not a variable of the robust design.
+    CHECK(c.probability_point.impulse == Approx(c.motor.total_impulse).epsilon(1e-9));
+  }
+  // The robust design is at least as good as the motor's nominal optimum on the same samples
+  // (the search starts there; the count may trail the surrogate by a few samples near an edge).
+  const CatalogCandidate& best = s.ranked.front();
+  std::string source;
+  const ProbabilityProblem p(
+      with_catalog_motor(with_uncertainty_model(design, source), best.motor));
+  CHECK(best.probability->met_all + 3 >=
+        p.estimate(best.study.solution.result.point, best.probability->width, 1).met_all);
+  const std::string text = format_catalog_text(s);
+  CHECK_THAT(text, Catch::Contains("P(every requirement) at each motor's max-probability design") &&
+                       Catch::Contains("chosen: " + best.motor.designation));
+  fs::remove_all(dir);
+  // Chance constraints have no catalog search of their own: refused with what to do instead.
+  const Config chance = toy_design(
+      {{"motor.catalog.folder", dir.string()}, {"optimization.chance_constraints.apogee", "0.5"}});
+  CHECK_THROWS_WITH(compute_catalog_study(chance, 1),
+                    Catch::Contains("chance_constraints are not available in the catalog"));
 }
