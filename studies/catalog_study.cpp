@@ -146,7 +146,8 @@ std::string verdict(const CatalogCandidate& c) {
 // are ranked among themselves on the count of samples meeting everything (then the smoothed
 // estimate, then the name: the same order for any thread count). One motor after the other:
 // each search uses every thread.
-void rank_by_probability(const Config& design, CatalogStudy& s, int threads) {
+void rank_by_probability(const Config& design, CatalogStudy& s, int threads,
+                         const ProgressFn& progress) {
   std::string source;
   const Config model = with_uncertainty_model(design, source);
   const int top = std::min(design.motor_spec.catalog->top, static_cast<int>(s.ranked.size()));
@@ -159,6 +160,7 @@ void rank_by_probability(const Config& design, CatalogStudy& s, int threads) {
                                                    design.optimization.solver, threads);
     c.probability = r.estimate;
     c.probability_point = r.point;
+    progress(i + 1, meeting);
   }
   std::stable_sort(s.ranked.begin(), s.ranked.begin() + meeting,
                    [](const CatalogCandidate& a, const CatalogCandidate& b) {
@@ -217,11 +219,21 @@ CatalogStudy compute_catalog_study(const Config& design, int threads, const Prog
     const ProbabilityProblem check(with_uncertainty_model(design, source));
     Config nominal = design;
     nominal.optimization.objective = Objective::min_impulse;
-    CatalogStudy s = compute_catalog_study(nominal, threads, progress);
+    // The progress counts the probability searches too (at most `top` of them), after the
+    // nominal search's own steps (reported from its threads, hence the atomic).
+    const long searches = design.motor_spec.catalog->top;
+    std::atomic<long> nominal_steps{0};
+    const ProgressFn nominal_progress = [&](long done, long total) {
+      nominal_steps = total;
+      if (progress) progress(done, total + searches);
+    };
+    CatalogStudy s = compute_catalog_study(nominal, threads, nominal_progress);
     s.objective = Objective::max_probability;
     s.probability_source = source;
     s.probability_samples = check.study().samples;
-    rank_by_probability(design, s, threads);
+    rank_by_probability(design, s, threads, [&](long done, long total) {
+      if (progress) progress(nominal_steps + done, nominal_steps + total);
+    });
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   }

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <string>
+#include <utility>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
@@ -171,7 +173,16 @@ TEST_CASE("max-probability with a catalog: the best motors ranked on their robus
                                     {"motor.catalog.top", "3"},
                                     {"optimization.objective", "max-probability"},
                                     {"optimization.samples", "200"}});
-  const CatalogStudy s = compute_catalog_study(design, 2);
+  // The progress ends at its total, and the total counts the probability searches after the
+  // nominal steps (3 motors optimized, 3 verified, then one search each).
+  std::mutex m;
+  std::pair<long, long> last{0, 0};
+  const CatalogStudy s = compute_catalog_study(design, 2, [&](long done, long total) {
+    const std::lock_guard<std::mutex> lock(m);
+    if (done > last.first) last = {done, total};
+  });
+  CHECK(last.first == last.second);
+  CHECK(last.second == 9);
   CHECK(s.objective == Objective::max_probability);
   CHECK_THAT(s.probability_source, Catch::Contains("framework's \"everything\" study"));
   CHECK(s.probability_samples == 200);

@@ -69,7 +69,8 @@ const EnumWords<Objective> kObjectives{
     {Objective::max_probability,
      {"max-probability",
       "highest probability of meeting every requirement under the monte_carlo section's "
-      "uncertainty: 2DOF samples in the loop, searched with NLopt COBYLA or BOBYQA (solver "
+      "uncertainty (without parameters there, the framework's everything study): 2DOF samples in "
+      "the loop, searched with NLopt COBYLA or BOBYQA (solver "
       "multistart: its first stage from 5 starts)"}},
 };
 const EnumWords<SolverKind> kSolvers{
