@@ -64,6 +64,36 @@ std::vector<std::string> Verdict::failures() const {
   return out;
 }
 
+namespace {
+
+// The verdict and its sentence from the checks: every counted check passes and the 6DOF was
+// flown.
+void conclude(Verdict& v) {
+  bool all = true;
+  for (const VerdictCheck& c : v.checks) all &= !c.counted || c.pass;
+  v.meets_every_requirement = all && v.six_dof_checked;
+  const std::vector<std::string> failed = v.failures();
+  if (v.meets_every_requirement) {
+    v.summary = "The design meets every requirement in the 2DOF optimum and its 6DOF check" +
+                std::string(v.monte_carlo_checked
+                                ? ", and in the Monte Carlo check."
+                                : " (the Monte Carlo check is not part of this verdict).");
+  } else if (failed.empty()) {
+    v.summary = "The 2DOF optimum meets every requirement; it has not been checked in 6DOF.";
+  } else {
+    v.summary = "The design does not meet every requirement: " + std::to_string(failed.size()) +
+                " check" + (failed.size() > 1 ? "s fail" : " fails") + " (" + failed.front() +
+                (failed.size() > 1 ? "; ..." : "") + ").";
+  }
+}
+
+}  // namespace
+
+void Verdict::add(VerdictCheck check) {
+  checks.push_back(std::move(check));
+  conclude(*this);
+}
+
 Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
                      const std::optional<SixDofCheck>& six,
                      const std::optional<MonteCarloOutcome>& mc, const Display& display) {
@@ -176,21 +206,7 @@ Verdict make_verdict(const DesignProblem& p, const DesignEvaluation& two,
          "of " + std::to_string(mc->samples) + " samples (95 % interval " +
              fixed(100 * mc->low, 2) + " to " + fixed(100 * mc->high, 2) + " %)"});
   }
-  bool all = true;
-  for (const VerdictCheck& c : v.checks) all &= !c.counted || c.pass;
-  v.meets_every_requirement = all && v.six_dof_checked;
-  const std::vector<std::string> failed = v.failures();
-  if (v.meets_every_requirement) {
-    v.summary = "The design meets every requirement in the 2DOF optimum and its 6DOF check" +
-                std::string(mc ? ", and in the Monte Carlo check."
-                               : " (the Monte Carlo check is not part of this verdict).");
-  } else if (failed.empty()) {
-    v.summary = "The 2DOF optimum meets every requirement; it has not been checked in 6DOF.";
-  } else {
-    v.summary = "The design does not meet every requirement: " + std::to_string(failed.size()) +
-                " check" + (failed.size() > 1 ? "s fail" : " fails") + " (" + failed.front() +
-                (failed.size() > 1 ? "; ..." : "") + ").";
-  }
+  conclude(v);
   return v;
 }
 

@@ -48,6 +48,9 @@ struct Verdict {
   std::string summary;  ///< one sentence: the verdict, or the failed checks by name
   /// The failed checks, one line each: stage, requirement, value against limit, where.
   std::vector<std::string> failures() const;
+  /// Adds a check run after the verdict was made (a chance constraint of the robust design)
+  /// and concludes again: a failed counted check fails the verdict.
+  void add(VerdictCheck check);
 };
 
 /// The 6DOF check of a design: its flight (or why it failed) and its linear margin.

@@ -749,6 +749,11 @@ DesignJobResult run_design_job(const ConfigSource& source, const std::vector<Ove
   job.verdict =
       robust_two ? make_verdict(DesignProblem(c), *robust_two, robust_six, outcome, display)
                  : make_verdict(DesignProblem(c), opt.two, opt.verification.six, outcome, display);
+  // Chance constraints are requirements the user set on the probability: each must be met in
+  // the loop and by the whole fresh 6DOF interval ("not shown" fails the verdict too).
+  if (job.robust && job.robust->chance) {
+    for (const ChanceVerdict& k : chance_verdicts(*job.robust)) job.verdict.add(k.check());
+  }
   write_design_report(job, dir);
   DesignJobResult result;
   result.meets_requirements = job.verdict.meets_every_requirement;

@@ -290,6 +290,17 @@ std::string ChanceVerdict::text() const {
   return "met: the in-loop count and the whole fresh interval reach " + lvl;
 }
 
+VerdictCheck ChanceVerdict::check() const {
+  return {"chance constraint",
+          "P(" + name + ") >= " + f("%.1f", 100 * level) + " %",
+          100 * fresh.estimate,
+          100 * level,
+          "%",
+          loop_met && fresh_met,
+          true,
+          "(" + text() + ")"};
+}
+
 std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& r) {
   std::vector<ChanceVerdict> out;
   const std::size_t nr = r.requirement_names.size();

@@ -132,6 +132,9 @@ struct ChanceVerdict {
   bool fresh_met = false;     ///< the fresh Wilson interval lies wholly at or above the level
   bool fresh_missed = false;  ///< the fresh estimate is below the level
   std::string text() const;
+  /// The verdict's check of this level: it passes only when met in the loop and by the whole
+  /// fresh interval ("not shown" fails too); its value is the fresh estimate in %.
+  VerdictCheck check() const;
 };
 std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& comparison);
 

@@ -571,16 +571,37 @@ TEST_CASE("chance constraints: a level is met only when every check reaches it",
   ChanceVerdict v = with_fresh(0.93, 0.91, 0.95);
   CHECK((v.loop_met && v.fresh_met && !v.fresh_missed));
   CHECK_THAT(v.text(), Contains("met: the in-loop count and the whole fresh interval"));
+  // The design job's verdict takes each level as a counted check: only "met" passes.
+  CHECK(v.check().pass);
+  CHECK(v.check().counted);
+  CHECK(v.check().value == Approx(93.0));
+  CHECK(v.check().limit == Approx(90.0));
+  CHECK(v.check().requirement == "P(apogee within the band) >= 90.0 %");
   v = with_fresh(0.91, 0.89, 0.93);
   CHECK((v.loop_met && !v.fresh_met && !v.fresh_missed));
   CHECK_THAT(v.text(), Contains("not shown"));
+  CHECK_FALSE(v.check().pass);
   v = with_fresh(0.88, 0.86, 0.90);
   CHECK(v.fresh_missed);
   CHECK_THAT(v.text(), Contains("MISSED by the fresh 6DOF check"));
+  CHECK_FALSE(v.check().pass);
   r.robust.in_loop.met = {899};
   v = with_fresh(0.93, 0.91, 0.95);
   CHECK(!v.loop_met);
   CHECK_THAT(v.text(), Contains("MISSED in the loop: 899 of 1000"));
+  CHECK_FALSE(v.check().pass);
+  // A verdict that met everything fails once a missed level is added, and names it.
+  Verdict verdict;
+  verdict.six_dof_checked = true;
+  verdict.monte_carlo_checked = true;
+  verdict.add({"Monte Carlo", "probability >= 50 %", 60.0, 50.0, "%", true, true, ""});
+  CHECK(verdict.meets_every_requirement);
+  verdict.add(v.check());
+  CHECK_FALSE(verdict.meets_every_requirement);
+  REQUIRE(verdict.failures().size() == 1);
+  CHECK_THAT(verdict.failures()[0],
+             Contains("chance constraint: P(apogee within the band) >= 90.0 %"));
+  CHECK_THAT(verdict.summary, Contains("does not meet every requirement: 1 check fails"));
   // After a 6DOF refinement the design was chosen on its samples: they are the loop's count.
   r.refinement = Refinement6dof{};
   r.refinement->estimate.samples = 300;
