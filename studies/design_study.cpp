@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/units.hpp"
 #include "lib/io/csv.hpp"
+#include "lib/io/output_file.hpp"
 #include "studies/catalog_study.hpp"
 #include "studies/design_report.hpp"
 #include "studies/json_output.hpp"
@@ -190,18 +193,22 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
 
 namespace {
 
-// A design's fresh Monte Carlo: `caliber mc`'s summary of the study's samples, and the apogees
-// of those that flew.
+// A design's fresh Monte Carlo, `caliber mc`'s summary of the study's samples: they stream to
+// samples.csv in `dir` and the statistics are read back from there, so that memory does not
+// grow with the sample count.
 McSummary fresh_monte_carlo(const Config& design, const MonteCarloConfig& study, int threads,
-                            std::vector<double>& apogees) {
+                            const std::filesystem::path& dir) {
+  return fly_and_summarise(MonteCarloRunner(design, study), threads, dir);
+}
+
+// Calls `visit` with the apogee of every successful sample of the fresh run in `dir`.
+void for_each_fresh_apogee(const Config& design, const MonteCarloConfig& study,
+                           const std::filesystem::path& dir,
+                           const std::function<void(double)>& visit) {
   const MonteCarloRunner runner(design, study);
-  std::vector<std::size_t> idx(static_cast<std::size_t>(study.samples));
-  std::iota(idx.begin(), idx.end(), std::size_t{0});
-  const std::vector<McSample> flown = runner.run(idx, threads, {});
-  for (const McSample& m : flown) {
-    if (m.ok && std::isfinite(m.outputs[kApogee])) apogees.push_back(m.outputs[kApogee]);
-  }
-  return summarise_monte_carlo(design, study, runner.input_names(), flown);
+  for_each_mc_sample(dir / "samples.csv", runner, [&](const McSample& m) {
+    if (m.ok && std::isfinite(m.outputs[kApogee])) visit(m.outputs[kApogee]);
+  });
 }
 
 // P(all requirements together) of a summary (a landing row may follow it).
@@ -213,7 +220,8 @@ const Probability& all_together(const McSummary& m) {
 }
 
 RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
-                             const MonteCarloConfig& fresh, double width, int threads) {
+                             const MonteCarloConfig& fresh, double width, int threads,
+                             const std::filesystem::path& dir) {
   RobustDesignSide side;
   side.point = x;
   side.in_loop = p.estimate(x, width, threads);
@@ -222,7 +230,7 @@ RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
   } catch (const SimulationError&) {
     // No nominal flight: the apogee stays NaN and is printed so.
   }
-  side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads, side.fresh_apogees);
+  side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads, dir);
   const Probability& f = all_together(side.fresh);
   const double loop = side.in_loop.all().estimate;
   side.disagrees = loop < f.low || loop > f.high;
@@ -270,8 +278,33 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
     r.refinement = refine_with_6dof(six, chosen, threads);
     chosen = r.refinement->point;
   }
-  r.nominal = robust_side(p, nominal, r.fresh_study, width, threads);
-  r.robust = robust_side(p, chosen, r.fresh_study, width, threads);
+  // Both fresh runs stream to files of their own and are read back, for the summaries and
+  // then twice for the histograms' common bins (the range, then the counts).
+  const TemporaryFolder scratch("caliber-fresh");
+  const std::filesystem::path dirs[2] = {scratch.path() / "nominal", scratch.path() / "robust"};
+  r.nominal = robust_side(p, nominal, r.fresh_study, width, threads, dirs[0]);
+  r.robust = robust_side(p, chosen, r.fresh_study, width, threads, dirs[1]);
+  RobustDesignSide* sides[2] = {&r.nominal, &r.robust};
+  r.apogee_lo = c.requirements.apogee - c.requirements.apogee_tolerance;
+  r.apogee_hi = c.requirements.apogee + c.requirements.apogee_tolerance;
+  for (int k = 0; k < 2; ++k) {
+    for_each_fresh_apogee(p.sample_design(sides[k]->point), r.fresh_study, dirs[k], [&](double a) {
+      r.apogee_lo = std::min(r.apogee_lo, a);
+      r.apogee_hi = std::max(r.apogee_hi, a);
+    });
+  }
+  const int bins = RobustComparison::kApogeeBins;
+  const double bin_width = (r.apogee_hi - r.apogee_lo) / bins;
+  for (int k = 0; k < 2; ++k) {
+    // Bin b is [lo + b width, lo + (b + 1) width), the highest apogee in the last.
+    std::vector<long>& n = sides[k]->apogee_bins;
+    n.assign(static_cast<std::size_t>(bins), 0);
+    for_each_fresh_apogee(p.sample_design(sides[k]->point), r.fresh_study, dirs[k], [&](double a) {
+      const int b = std::min(bins - 1, static_cast<int>((a - r.apogee_lo) / bin_width));
+      ++n[static_cast<std::size_t>(std::max(0, b))];
+      ++sides[k]->binned;
+    });
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -531,27 +564,14 @@ std::string robust_json(const RobustComparison& r) {
   return json_text(j);
 }
 
-std::string robust_apogee_histogram_svg(const RobustComparison& r, const RequirementsConfig& q,
-                                        int bins) {
+std::string robust_apogee_histogram_svg(const RobustComparison& r, const RequirementsConfig& q) {
   const double band_lo = q.apogee - q.apogee_tolerance, band_hi = q.apogee + q.apogee_tolerance;
-  double lo = band_lo, hi = band_hi;
-  for (const auto* d : {&r.nominal, &r.robust}) {
-    for (double a : d->fresh_apogees) {
-      lo = std::min(lo, a);
-      hi = std::max(hi, a);
-    }
-  }
-  const double width = (hi - lo) / bins;
-  // Common bins: bin k is [lo + k width, lo + (k+1) width), the highest apogee in the last.
-  const auto count = [&](const std::vector<double>& v) {
-    std::vector<long> n(static_cast<std::size_t>(bins), 0);
-    for (double a : v) {
-      const int k = std::min(bins - 1, static_cast<int>((a - lo) / width));
-      ++n[static_cast<std::size_t>(std::max(0, k))];
-    }
-    return n;
-  };
-  const std::vector<long> cn = count(r.nominal.fresh_apogees), cr = count(r.robust.fresh_apogees);
+  const int bins = RobustComparison::kApogeeBins;
+  const double lo = r.apogee_lo, hi = r.apogee_hi, width = (hi - lo) / bins;
+  const std::vector<long>& cn = r.nominal.apogee_bins;
+  const std::vector<long>& cr = r.robust.apogee_bins;
+  if (cn.size() != static_cast<std::size_t>(bins) || cr.size() != cn.size())
+    throw std::logic_error("robust_apogee_histogram_svg: the comparison has no binned apogees");
   long top = 1;
   for (int k = 0; k < bins; ++k) top = std::max({top, cn[k], cr[k]});
   const double w = 760, h = 340, left = 60, right = 20, up = 50, down = 45;
@@ -597,8 +617,8 @@ std::string robust_apogee_histogram_svg(const RobustComparison& r, const Require
                           const RobustDesignSide& d) {
     s << "<rect x=\"" << left + 10 << "\" y=\"" << y - 10 << "\" width=\"14\" height=\"10\" fill=\""
       << fill << "\" fill-opacity=\"0.5\" stroke=\"" << fill << "\"/><text x=\"" << left + 30
-      << "\" y=\"" << y << "\">" << label << ": " << d.fresh_apogees.size() << " binned, "
-      << d.fresh.failed << " failed (excluded)</text>\n";
+      << "\" y=\"" << y << "\">" << label << ": " << d.binned << " binned, " << d.fresh.failed
+      << " failed (excluded)</text>\n";
   };
   legend(20, "#888888", "nominal optimum", r.nominal);
   legend(38, "#1f5fbf", name, r.robust);

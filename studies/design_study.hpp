@@ -75,9 +75,11 @@ struct RobustDesignSide {
   DesignPoint point;
   ProbabilityEstimate in_loop;
   McSummary fresh;
-  /// The fresh run's apogees [m above the site] of its successful samples (for the report's
-  /// histograms; fresh.failed counts the others).
-  std::vector<double> fresh_apogees;
+  /// The fresh run's successful apogees counted in the comparison's common bins
+  /// (RobustComparison::apogee_lo, apogee_hi; the report's histograms); fresh.failed counts the
+  /// others.
+  std::vector<long> apogee_bins;
+  long binned = 0;  ///< their sum
   /// The in-loop P(all) lies outside the fresh run's Wilson interval.
   bool disagrees = false;
   /// [m above the site] the apogee of the design's nominal 2DOF flight (no uncertainty; the
@@ -110,6 +112,10 @@ struct RobustComparison {
   /// off-centre" lever: with impulse free, max-probability chooses it).
   double aim_offset() const { return robust.nominal_apogee - apogee_target; }
   std::vector<std::string> free_names;
+  /// [m above the site] the common bins of the fresh apogees: kApogeeBins of equal width from
+  /// the lowest apogee of either run (or the band's low edge) to the highest (or its top edge).
+  static constexpr int kApogeeBins = 40;
+  double apogee_lo = 0.0, apogee_hi = 0.0;
   double seconds = 0.0;  ///< [s] the search and both re-checks
   /// Whether the rail elevation is one of the variables (optimization.elevation).
   bool elevation_free() const {
@@ -144,11 +150,11 @@ std::string format_robust_text(const RobustComparison& comparison,
 /// robust.json: both designs' variables and probabilities with their Wilson intervals.
 std::string robust_json(const RobustComparison& comparison);
 
-/// The report's overlaid apogee histograms of the two fresh 6DOF Monte Carlos: `bins` common
-/// bins from the lowest to the highest apogee of either (failed samples excluded and counted in
-/// the legend), the requirement band as two vertical lines. An SVG document.
+/// The report's overlaid apogee histograms of the two fresh 6DOF Monte Carlos in their common
+/// bins (failed samples excluded and counted in the legend), the requirement band as two
+/// vertical lines. An SVG document.
 std::string robust_apogee_histogram_svg(const RobustComparison& comparison,
-                                        const RequirementsConfig& requirements, int bins = 40);
+                                        const RequirementsConfig& requirements);
 
 /// An optimized design and what it does.
 struct OptimizeStudy {

@@ -1005,6 +1005,22 @@ std::string run_monte_carlo(
   return run_monte_carlo_run(design, study, settings, dir, gather).text;
 }
 
+McSummary fly_and_summarise(const MonteCarloRunner& runner, int threads,
+                            const std::filesystem::path& dir) {
+  McRunSettings settings;
+  settings.threads = threads;
+  settings.progress = false;
+  const FlownSamples flown = fly_samples(runner, settings, dir, {});
+  McSummary summary =
+      summarise_monte_carlo(runner.design(), runner.study(), runner.input_names(),
+                            [&](const std::function<void(const McSample&)>& visit) {
+                              for_each_mc_sample(dir / "samples.csv", runner, visit);
+                            });
+  summary.flown = flown.flown;
+  summary.seconds = flown.seconds;
+  return summary;
+}
+
 McRun run_monte_carlo_run(
     const Config& design, const MonteCarloConfig& study, const McRunSettings& settings,
     const std::filesystem::path& dir,

@@ -171,6 +171,13 @@ std::string run_monte_carlo_study(
     const std::filesystem::path& dir,
     const std::function<std::vector<McSample>(std::vector<McSample>)>& gather = {});
 
+/// Flies every sample of the runner's study on `threads` threads to dir/samples.csv (with
+/// samples.id; no progress line) and returns their statistics read back from it: memory does
+/// not grow with the sample count. For a run inside another computation (the robust design's
+/// fresh check), without the outputs of `caliber mc`.
+McSummary fly_and_summarise(const MonteCarloRunner& runner, int threads,
+                            const std::filesystem::path& dir);
+
 /// A Monte Carlo run's statistics and its printed summary.
 struct McRun {
   McSummary summary;

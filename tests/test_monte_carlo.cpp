@@ -18,6 +18,7 @@
 #include "lib/environment/rail.hpp"
 #include "lib/io/config.hpp"
 #include "lib/io/config_schema.hpp"
+#include "lib/io/output_file.hpp"
 #include "sim/monte_carlo.hpp"
 #include "studies/design_report.hpp"
 #include "studies/html_report.hpp"
@@ -462,6 +463,47 @@ TEST_CASE("A resumed run ends with the numbers of an uninterrupted one", "[mc][r
   const std::string text = run_monte_carlo(design, mc, resume, cut);
   CHECK_THAT(text, Catch::Contains("4 flown") && Catch::Contains("4 resumed from samples.csv"));
   CHECK(read_text(cut / "summary.json") == read_text(full / "summary.json"));
+}
+
+TEST_CASE("A run streamed to its file gives the statistics of the samples held in memory", "[mc]") {
+  // fly_and_summarise (the robust design's fresh check) writes samples.csv and reads it back in
+  // passes; the numbers are written in the shortest text that reads back exactly, so its
+  // summary is the in-memory one's bit for bit.
+  const Config design = load_example_config();
+  const MonteCarloConfig mc = everything(40);
+  const MonteCarloRunner runner(design, mc);
+  std::vector<std::size_t> idx(40);
+  std::iota(idx.begin(), idx.end(), 0);
+  const McSummary held =
+      summarise_monte_carlo(design, mc, runner.input_names(), runner.run(idx, 2, nullptr));
+  const fs::path dir = scratch_dir("streamed");
+  const McSummary streamed = fly_and_summarise(runner, 2, dir);
+  CHECK(fs::exists(dir / "samples.csv"));
+  CHECK(streamed.flown == 40);
+  REQUIRE(streamed.probabilities.size() == held.probabilities.size());
+  for (std::size_t i = 0; i < held.probabilities.size(); ++i) {
+    INFO(held.probabilities[i].name);
+    CHECK(streamed.probabilities[i].met == held.probabilities[i].met);
+    CHECK(streamed.probabilities[i].probability.low == held.probabilities[i].probability.low);
+  }
+  CHECK(streamed.failed == held.failed);
+  CHECK(mc_summary_csv(streamed) == mc_summary_csv(held));
+}
+
+TEST_CASE("A temporary folder is private to the run and goes with everything in it", "[outputs]") {
+  fs::path where;
+  {
+    const TemporaryFolder a("caliber-test"), b("caliber-test");
+    where = a.path();
+    CHECK(a.path() != b.path());
+    CHECK(fs::is_directory(a.path()));
+    CHECK(a.path().filename().string().rfind("caliber-test-", 0) == 0);
+    // mkdtemp: readable and writable by this user only.
+    CHECK((fs::status(a.path()).permissions() & fs::perms::others_all) == fs::perms::none);
+    fs::create_directories(a.path() / "nominal");
+    std::ofstream(a.path() / "nominal" / "samples.csv") << "index\n";
+  }
+  CHECK_FALSE(fs::exists(where));
 }
 
 TEST_CASE("A study that fails most of its samples says so first", "[mc]") {

@@ -505,21 +505,29 @@ TEST_CASE("robust: the report's comparison table and overlaid apogee histograms"
   CHECK_THAT(t.rows[4 + 2 * nr + 1][2], Contains(format_fixed("%.1f %%", 100 * fa.estimate)) &&
                                             Contains(format_fixed("%.1f", 100 * fa.low)));
   CHECK_THAT(t.rows[4 + 2 * nr + 1][0], Contains("fresh 6DOF") && Contains("seed 5"));
-  for (const auto* d : {&r.nominal, &r.robust})
-    CHECK(static_cast<long>(d->fresh_apogees.size()) + d->fresh.failed == 60);
-  const std::string svg = robust_apogee_histogram_svg(r, c.requirements, 20);
+  for (const auto* d : {&r.nominal, &r.robust}) CHECK(d->binned + d->fresh.failed == 60);
+  const std::string svg = robust_apogee_histogram_svg(r, c.requirements);
   for (const auto* d : {&r.nominal, &r.robust}) {
-    CHECK_THAT(svg, Contains(std::to_string(d->fresh_apogees.size()) + " binned, " +
+    CHECK_THAT(svg, Contains(std::to_string(d->binned) + " binned, " +
                              std::to_string(d->fresh.failed) + " failed (excluded)"));
   }
   CHECK_THAT(svg, Contains("<svg") && Contains("stroke=\"#c00\"") && Contains("</svg>"));
+  // Every successful sample is in one of the common bins, which span both runs and the band.
+  const double band_lo = c.requirements.apogee - c.requirements.apogee_tolerance;
+  CHECK(r.apogee_lo <= band_lo);
+  CHECK(r.apogee_hi >= c.requirements.apogee + c.requirements.apogee_tolerance);
+  for (const auto* d : {&r.nominal, &r.robust}) {
+    REQUIRE(d->apogee_bins.size() == std::size_t{RobustComparison::kApogeeBins});
+    CHECK(std::accumulate(d->apogee_bins.begin(), d->apogee_bins.end(), 0L) == d->binned);
+  }
   // The bars of both designs: as many rectangles as non-empty bins (plus the frame and the two
-  // legend swatches), so every sample is in one bin of the 20.
-  std::size_t rects = 0;
+  // legend swatches).
+  std::size_t rects = 0, nonempty = 0;
   for (std::size_t at = svg.find("<rect"); at != std::string::npos; at = svg.find("<rect", at + 1))
     ++rects;
-  CHECK(rects >= 3 + 2);
-  CHECK(rects <= 3 + 2 * 20);
+  for (const auto* d : {&r.nominal, &r.robust})
+    for (long n : d->apogee_bins) nonempty += n > 0;
+  CHECK(rects == 3 + nonempty);
   // The fidelity note names the refinement's key when the in-loop P(all) misses the fresh
   // interval and no refinement ran.
   r.robust.disagrees = true;

@@ -1,5 +1,7 @@
 #include "lib/io/output_file.hpp"
 
+#include <stdlib.h>  // mkdtemp (POSIX)
+
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -72,6 +74,24 @@ void make_output_dir(const std::filesystem::path& dir) {
                       ": cannot create the output directory: a file of that name "
                       "is in the way");
   }
+}
+
+TemporaryFolder::TemporaryFolder(std::string_view prefix) {
+  std::error_code ec;
+  std::filesystem::path root = std::filesystem::temp_directory_path(ec);
+  if (ec) throw OutputError("the temporary directory (TMPDIR): " + ec.message());
+  std::string name = (root / (std::string(prefix) + "-XXXXXX")).string();
+  errno = 0;
+  if (mkdtemp(name.data()) == nullptr) {
+    const int error = errno;
+    throw OutputError(name + ": cannot create a temporary folder: " + reason(error));
+  }
+  path_ = name;
+}
+
+TemporaryFolder::~TemporaryFolder() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
 }
 
 void write_text_file(const std::filesystem::path& file, std::string_view text) {

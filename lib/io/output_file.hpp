@@ -40,6 +40,21 @@ class OutputFile {
 /// Creates an output directory and its parents; throws OutputError when it cannot.
 void make_output_dir(const std::filesystem::path& dir);
 
+/// A folder of its own under the system's temporary directory (TMPDIR or /tmp) for files a
+/// computation streams and reads back, removed with everything in it when the object goes.
+class TemporaryFolder {
+ public:
+  /// Creates it (mkdtemp: a new name, readable by this user only); throws OutputError.
+  explicit TemporaryFolder(std::string_view prefix = "caliber");
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  ~TemporaryFolder();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 /// Writes a whole file (creating its directory). On failure a partial regular file is removed
 /// and OutputError names the file.
 void write_text_file(const std::filesystem::path& file, std::string_view text);
