@@ -409,10 +409,30 @@ namespace {
 
 using Kind = Requirement::Kind;
 
-// Requirements the Monte Carlo samples grade (McRequirements): the others stay nominal.
-bool graded_by_samples(const Requirement& q) {
-  return q.kind == Kind::apogee || q.kind == Kind::margin_min || q.kind == Kind::margin_max ||
-         q.kind == Kind::min_rail_exit_speed;
+// The McRequirements requirement a design requirement is graded as by the samples; none for
+// those the samples do not grade (the launch-wind case, the structure's mass), which stay
+// nominal constraints.
+std::optional<McRequirements::Kind> graded_kind(const Requirement& q) {
+  using G = McRequirements::Kind;
+  switch (q.kind) {
+    case Kind::apogee:
+      return G::apogee;
+    case Kind::margin_min:
+    case Kind::margin_max:
+      return G::static_margin;  // its one or two edges
+    case Kind::min_rail_exit_speed:
+      return G::rail_exit_speed;
+    case Kind::max_mach:
+      return G::max_mach;
+    case Kind::max_acceleration:
+      return G::max_acceleration;
+    case Kind::min_thrust_to_weight:
+      return G::thrust_to_weight;
+    case Kind::launch_wind:
+    case Kind::structure_mass:
+      return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 MonteCarloConfig in_loop_study(const Config& c, FlightModel model, int samples) {
@@ -437,23 +457,20 @@ MonteCarloConfig in_loop_study(const Config& c, FlightModel model, int samples) 
   return s;
 }
 
-// The chance constraints of optimization.chance_constraints on McRequirements' order (apogee,
-// static margin, rail-exit speed when required), `all` last.
+// The chance constraints of optimization.chance_constraints on McRequirements' order, `all`
+// last.
 std::vector<ChanceConstraint> chance_constraints_of(const ProbabilityLevels& l,
                                                     const McRequirements& g) {
+  using G = McRequirements::Kind;
   std::vector<ChanceConstraint> out;
-  if (l.apogee) out.push_back({0, *l.apogee});
-  if (l.static_margin) out.push_back({1, *l.static_margin});
-  if (l.rail_exit_speed && g.size() > 2) out.push_back({2, *l.rail_exit_speed});
+  const auto add = [&](const std::optional<double>& level, G kind) {
+    if (level && g.index(kind)) out.push_back({*g.index(kind), *level});
+  };
+  add(l.apogee, G::apogee);
+  add(l.static_margin, G::static_margin);
+  add(l.rail_exit_speed, G::rail_exit_speed);
   if (l.all) out.push_back({g.size(), *l.all});
   return out;
-}
-
-// The McRequirements requirement a sample-graded design requirement is.
-std::size_t graded_index(const Requirement& q) {
-  if (q.kind == Kind::apogee) return 0;
-  if (q.kind == Kind::min_rail_exit_speed) return 2;
-  return 1;  // the static margin's two edges
 }
 
 }  // namespace
@@ -475,7 +492,9 @@ ProbabilityProblem::ProbabilityProblem(const Config& config, FlightModel model, 
   }
   const std::vector<Requirement>& q = problem_.requirements();
   for (std::size_t i = 0; i < q.size(); ++i) {
-    if (!graded_by_samples(q[i]) || !bounded[graded_index(q[i])]) nominal_rows_.push_back(i);
+    const std::optional<McRequirements::Kind> kind = graded_kind(q[i]);
+    const std::optional<std::size_t> at = kind ? graded_.index(*kind) : std::nullopt;
+    if (!at || !bounded[*at]) nominal_rows_.push_back(i);
   }
   nominal_impulse_ = config.motor.total_impulse();
   nominal_liftoff_mass_ = config.mass_model().loaded().mass;

@@ -78,6 +78,8 @@ const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
       {"static_margin_min_cal", "static margin, minimum", "cal", 1.0},
       {"static_margin_max_cal", "static margin, maximum", "cal", 1.0},
       {"max_alpha_deg", "max angle of attack", "deg", 180.0 / kPi},
+      {"max_mach", "maximum Mach number", "", 1.0},
+      {"thrust_to_weight", "thrust-to-weight at lift-off", "", 1.0},
       {"landing_downrange_m", "landing point along the rail direction", "m", 1.0},
       {"landing_crossrange_m", "landing point right of the rail direction", "m", 1.0},
       {"landing_time_s", "time of landing", "s", 1.0},
@@ -87,19 +89,35 @@ const std::array<McOutputInfo, kMcOutputCount>& mc_outputs() {
 }
 
 McRequirements::McRequirements(const RequirementsConfig& r) : r_(r) {
-  names_ = {"apogee within the band", "static margin within the band over the ascent"};
-  owner_ = {0, 0, 1};
-  if (r.static_margin_max) owner_.push_back(1);
-  if (r.min_rail_exit_speed) {
-    names_.push_back("rail-exit speed above the minimum");
-    owner_.push_back(2);
+  const auto add = [&](Kind kind, const char* name, int margins) {
+    for (int k = 0; k < margins; ++k) owner_.push_back(names_.size());
+    names_.push_back(name);
+    kinds_.push_back(kind);
+  };
+  add(Kind::apogee, "apogee within the band", 2);
+  add(Kind::static_margin, "static margin within the band over the ascent",
+      r.static_margin_max ? 2 : 1);
+  if (r.min_rail_exit_speed) add(Kind::rail_exit_speed, "rail-exit speed above the minimum", 1);
+  add(Kind::max_mach, "max Mach below the limit", 1);
+  if (r.max_acceleration) add(Kind::max_acceleration, "max acceleration below the limit", 1);
+  if (r.min_thrust_to_weight) add(Kind::thrust_to_weight, "thrust-to-weight above the minimum", 1);
+}
+
+std::optional<std::size_t> McRequirements::index(Kind kind) const {
+  for (std::size_t i = 0; i < kinds_.size(); ++i) {
+    if (kinds_[i] == kind) return i;
   }
+  return std::nullopt;
 }
 
 void McRequirements::margins(const std::array<double, kMcOutputCount>& o, double* out) const {
   // The apogee's two edges: (tol - (t - a)) >= 0 and (tol - (a - t)) >= 0 together are exactly
   // |a - t| <= tol (a - t and t - a are exact negatives of each other in IEEE arithmetic).
   const double tol = r_.apogee_tolerance, a = o[kApogee], t = r_.apogee;
+  // A limit's margin relative to the limit (a zero limit: in its own units).
+  const auto relative = [](double excess, double limit) {
+    return excess / (limit > 0.0 ? limit : 1.0);
+  };
   std::size_t k = 0;
   out[k++] = (tol - (t - a)) / tol;
   out[k++] = (tol - (a - t)) / tol;
@@ -107,7 +125,14 @@ void McRequirements::margins(const std::array<double, kMcOutputCount>& o, double
   if (r_.static_margin_max) out[k++] = *r_.static_margin_max - o[kMarginMax];
   if (r_.min_rail_exit_speed) {
     const double v = *r_.min_rail_exit_speed;
-    out[k++] = (o[kRailExitSpeed] - v) / (v > 0.0 ? v : 1.0);
+    out[k++] = relative(o[kRailExitSpeed] - v, v);
+  }
+  out[k++] = relative(r_.max_mach - o[kMaxMach], r_.max_mach);
+  if (r_.max_acceleration) {
+    out[k++] = relative(*r_.max_acceleration - o[kMaxAcceleration], *r_.max_acceleration);
+  }
+  if (r_.min_thrust_to_weight) {
+    out[k++] = relative(o[kThrustToWeight] - *r_.min_thrust_to_weight, *r_.min_thrust_to_weight);
   }
 }
 
@@ -352,6 +377,16 @@ PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c, const std::arra
   return v;
 }
 
+namespace {
+
+// The sample's average thrust over its lift-off weight (the requirement's definition,
+// optimize/design_problem.cpp).
+double thrust_to_weight(const Config& c, const FlightResult& f) {
+  return c.motor.average_thrust() / (f.liftoff_mass * c.site.gravity);
+}
+
+}  // namespace
+
 McSample MonteCarloRunner::run_sample(std::size_t index) const {
   Scratch scratch(design_, sampled_);
   return fly(index, scratch);
@@ -382,7 +417,9 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
                    f.static_margin_rail_exit,
                    f.static_margin_min,
                    f.static_margin_max,
-                   r.max_alpha};
+                   r.max_alpha,
+                   f.max_mach,
+                   thrust_to_weight(c, f)};
       if (r.max_mach_beyond_tables > 0.0) {
         std::ostringstream msg;
         msg << "left the aerodynamic tables (Mach " << r.max_mach_beyond_tables
@@ -406,7 +443,9 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
                    f.static_margin_rail_exit,
                    f.static_margin_min,
                    f.static_margin_max,
-                   f.rail_exit_alpha};
+                   f.rail_exit_alpha,
+                   f.max_mach,
+                   thrust_to_weight(c, f)};
     }
     for (int k = kFirstLandingOutput; k < kMcOutputCount; ++k) s.outputs[k] = NAN;
     if (descent) {

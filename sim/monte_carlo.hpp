@@ -32,6 +32,8 @@ enum McOutput : int {
   kMarginMin,
   kMarginMax,
   kMaxAlpha,
+  kMaxMach,
+  kThrustToWeight,  ///< the sample's average thrust over its lift-off weight
   // The landing (simulation.to_landing; NaN otherwise): launch-frame point, time since
   // ignition, the downward speed at impact.
   kLandingDownrange,
@@ -64,13 +66,29 @@ struct McSample {
 /// `caliber mc`'s probabilities and the max-probability objective (optimize/robust.hpp) share.
 /// Each requirement is one or more scaled margins, >= 0 where it is met: the apogee's distance
 /// inside each edge of its band in tolerances, the static margin over the ascent inside its
-/// band in calibers, the rail-exit speed above its minimum relative to it.
+/// band in calibers, the other limits relative to themselves (rail-exit speed, max Mach, max
+/// acceleration, thrust-to-weight). Every requirement of a single flight is graded, so "all
+/// requirements together" is what it says; the launch-wind case (a design case, not a flight)
+/// and the structure's mass (no sample varies the parts) are not.
 class McRequirements {
  public:
+  /// The requirements a sample can be graded on.
+  enum class Kind {
+    apogee,
+    static_margin,
+    rail_exit_speed,
+    max_mach,
+    max_acceleration,
+    thrust_to_weight
+  };
   explicit McRequirements(const RequirementsConfig& requirements);
   /// Requirements, in print order: "apogee within the band", "static margin within the band
-  /// over the ascent", "rail-exit speed above the minimum" (when one is required).
+  /// over the ascent", "rail-exit speed above the minimum" (when one is required), "max Mach
+  /// below the limit", "max acceleration below the limit" and "thrust-to-weight above the
+  /// minimum" (when required).
   std::size_t size() const { return names_.size(); }
+  /// Where a requirement is in that order; none when it is not required.
+  std::optional<std::size_t> index(Kind kind) const;
   const std::string& name(std::size_t i) const { return names_[i]; }
   std::size_t margin_count() const { return owner_.size(); }
   /// The requirement margin k belongs to.
@@ -84,6 +102,7 @@ class McRequirements {
  private:
   RequirementsConfig r_;
   std::vector<std::string> names_;
+  std::vector<Kind> kinds_;
   std::vector<std::size_t> owner_;
 };
 

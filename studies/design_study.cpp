@@ -385,9 +385,9 @@ std::string format_robust_text(const RobustComparison& r, const Display& d) {
         << f("%.1f", x.seconds) << " s; 6DOF in-loop P(all) " << percent(x.at_start.all())
         << " at the 2DOF optimum, " << percent(x.estimate.all()) << " at the refined design\n";
   }
-  out << "  the nominal requirements the samples do not grade (max Mach, launch wind, ...) hold "
-         "at the "
-      << name << " as constraints\n"
+  out << "  the requirements the samples do not grade (the launch-wind case, the structure's "
+         "mass) hold at the "
+      << name << " as nominal constraints\n"
       << "                                          nominal optimum        " << name << "\n";
   using Q = Quantity;
   const auto variable = [&](const std::string& what, Q q, const char* format, double nominal,

@@ -639,6 +639,9 @@ McSummary summarise_monte_carlo(const Config& design, const MonteCarloConfig& st
       if (req.static_margin_max) h.band.push_back(*req.static_margin_max);
     }
     if (k == kRailExitSpeed && req.min_rail_exit_speed) h.band = {*req.min_rail_exit_speed};
+    if (k == kMaxMach) h.band = {req.max_mach};
+    if (k == kMaxAcceleration && req.max_acceleration) h.band = {*req.max_acceleration};
+    if (k == kThrustToWeight && req.min_thrust_to_weight) h.band = {*req.min_thrust_to_weight};
   }
   return m;
 }
@@ -733,7 +736,8 @@ std::string format_mc_text(const McSummary& m, const Display& display) {
     const McOutputInfo& info = mc_outputs()[k];
     // The landing's rows only for studies flown to landing.
     if (k >= kFirstLandingOutput && m.statistics[static_cast<std::size_t>(k)].count == 0) continue;
-    std::string label = std::string(info.label) + " [" + mc_output_unit(info, display) + "]";
+    const std::string unit = mc_output_unit(info, display);
+    std::string label = std::string(info.label) + (unit.empty() ? "" : " [" + unit + "]");
     label.resize(std::max<std::size_t>(label.size(), 30), ' ');
     out << "  " << label;
     for (double v : statistic_values(m.statistics[static_cast<std::size_t>(k)])) {
@@ -877,7 +881,9 @@ std::string mc_gnuplot_script(const McSummary& m, std::size_t first) {
     const std::string name = std::string("hist_") + info.column;
     gp << "set output " << gnuplot_string(name + ".png") << "\nset title "
        << gnuplot_string(std::string(info.label) + " (" + histogram_caption(h) + ")")
-       << "\nset xlabel " << gnuplot_string(std::string(info.label) + " [" + info.unit + "]")
+       << "\nset xlabel "
+       << gnuplot_string(std::string(info.label) +
+                         (*info.unit ? std::string(" [") + info.unit + "]" : std::string()))
        << "\nset ylabel 'samples'\nunset arrow\nset yrange [0:*]\n";
     // The band as vertical lines; the x range widened to show them.
     double lo = h.low, hi = h.low + h.width * static_cast<double>(h.counts.size());

@@ -3,6 +3,7 @@
 // samples recorded with their reasons.
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -431,12 +432,12 @@ TEST_CASE("A malformed samples.csv on --resume is reported with file, line and c
         file.string() + ":3:" + column + ": expected a number (motor.thrust_N), got '" + bad + "'");
   }
   // A row that lost fields in the middle of the file (not the cut last line). The header's
-  // 21 columns: index, status, reason, one input and the 17 outputs (4 of them the landing's).
+  // 23 columns: index, status, reason, one input and the 19 outputs (4 of them the landing's).
   std::ofstream(file, std::ios::binary) << lines[0] << "\n"
                                         << "1,ok,\"\",1600\n"
                                         << lines[3] << "\n";
   CHECK_THROWS_WITH(run_monte_carlo(design, mc, resume, dir),
-                    Catch::StartsWith(file.string() + ":2: expected 21 fields (the columns of the "
+                    Catch::StartsWith(file.string() + ":2: expected 23 fields (the columns of the "
                                                       "header), got 4"));
   // A status that is neither ok nor failed.
   std::string unknown = good;
@@ -488,6 +489,86 @@ TEST_CASE("A run streamed to its file gives the statistics of the samples held i
   }
   CHECK(streamed.failed == held.failed);
   CHECK(mc_summary_csv(streamed) == mc_summary_csv(held));
+}
+
+TEST_CASE(
+    "Every requirement of a single flight is graded: max Mach, acceleration, thrust-to-weight",
+    "[mc][requirements]") {
+  // Reference: the requirements' own definitions (optimize/design_problem.cpp): max Mach <=
+  // limit, max acceleration <= limit, average thrust / lift-off weight >= minimum; each margin
+  // relative to its limit. Before, "all requirements together" left these three out.
+  RequirementsConfig r;
+  r.max_mach = 0.8;
+  const McRequirements plain(r);
+  REQUIRE(plain.size() == 3);
+  CHECK(plain.name(2) == "max Mach below the limit");
+  CHECK_FALSE(plain.index(McRequirements::Kind::rail_exit_speed));
+  CHECK(plain.index(McRequirements::Kind::max_mach) == std::size_t{2});
+  r.min_rail_exit_speed = 20.0;
+  r.max_acceleration = 100.0;
+  r.min_thrust_to_weight = 5.0;
+  const McRequirements g(r);
+  REQUIRE(g.size() == 6);
+  CHECK(g.name(2) == "rail-exit speed above the minimum");
+  CHECK(g.name(3) == "max Mach below the limit");
+  CHECK(g.name(4) == "max acceleration below the limit");
+  CHECK(g.name(5) == "thrust-to-weight above the minimum");
+  CHECK(g.index(McRequirements::Kind::thrust_to_weight) == std::size_t{5});
+  std::array<double, kMcOutputCount> o{};
+  o[kApogee] = r.apogee;
+  o[kMarginMin] = o[kMarginMax] = 1.5;
+  o[kRailExitSpeed] = 25.0;
+  o[kMaxMach] = 0.79;
+  o[kMaxAcceleration] = 90.0;
+  o[kThrustToWeight] = 6.0;
+  std::vector<double> m(g.margin_count());
+  const auto met = [&](std::size_t i) {
+    g.margins(o, m.data());
+    return g.met(i, m.data());
+  };
+  for (std::size_t i = 0; i < g.size(); ++i) CHECK(met(i));
+  o[kMaxMach] = 0.81;
+  CHECK_FALSE(met(3));
+  CHECK(m[m.size() - 3] == Approx((0.8 - 0.81) / 0.8).epsilon(1e-12));
+  CHECK(met(4));
+  o[kMaxAcceleration] = 101.0;
+  CHECK_FALSE(met(4));
+  CHECK(m[m.size() - 2] == Approx(-0.01).epsilon(1e-12));
+  o[kThrustToWeight] = 4.9;
+  CHECK_FALSE(met(5));
+  CHECK(m.back() == Approx(-0.02).epsilon(1e-12));
+  CHECK(met(0));
+}
+
+TEST_CASE("A sample records its max Mach and thrust-to-weight, and P(all) counts them",
+          "[mc][requirements]") {
+  // The thrust study on the example (2DOF): the sampled average thrust over the lift-off
+  // weight is the output, and with the Mach limit at the samples' median about half of them
+  // break it, so P(all) falls below P(max Mach) while the apogee's probability is unchanged.
+  Config design = load_example_config();
+  const MonteCarloConfig mc = thrust_study(24, FlightModel::point_mass_2dof);
+  const MonteCarloRunner runner(design, mc);
+  std::vector<std::size_t> idx(24);
+  std::iota(idx.begin(), idx.end(), 0);
+  const std::vector<McSample> flown = runner.run(idx, 2, nullptr);
+  const double weight = design.mass_model().loaded().mass * design.site.gravity;
+  std::vector<double> mach;
+  for (const McSample& s : flown) {
+    REQUIRE(s.ok);
+    CHECK(s.outputs[kThrustToWeight] == Approx(s.inputs[0] / weight).epsilon(1e-12));
+    CHECK(s.outputs[kMaxMach] > 0.3);
+    mach.push_back(s.outputs[kMaxMach]);
+  }
+  std::sort(mach.begin(), mach.end());
+  design.requirements.max_mach = mach[11];
+  const McSummary m = summarise_monte_carlo(design, mc, runner.input_names(), flown);
+  const McRequirements g(design.requirements);
+  const std::size_t at = *g.index(McRequirements::Kind::max_mach);
+  CHECK(m.probabilities[at].name == "max Mach below the limit");
+  CHECK(m.probabilities[at].met == 12);
+  const RequirementProbability& all = m.probabilities[g.size()];
+  CHECK(all.name == "all requirements together");
+  CHECK(all.met <= 12);
 }
 
 TEST_CASE("A temporary folder is private to the run and goes with everything in it", "[outputs]") {
