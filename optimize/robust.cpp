@@ -586,7 +586,8 @@ namespace {
 
 // The chance-constrained search on a problem from `start` over `widths`.
 ChanceSearchResult chance_search(const ProbabilityProblem& problem, const DesignPoint& start,
-                                 const std::vector<double>& widths, int threads) {
+                                 const std::vector<double>& widths,
+                                 const std::vector<ChanceConstraint>& levels, int threads) {
   const DesignProblem& d = problem.design();
   ProbabilitySearchOptions options;
   options.widths = widths;
@@ -609,8 +610,22 @@ ChanceSearchResult chance_search(const ProbabilityProblem& problem, const Design
   const NominalConstraints c = [&](const std::vector<double>& z, double* g) {
     problem.constraints(d.point(z), g);
   };
-  return minimize_with_chance_constraints(f, p, problem.chance(), problem.nominal_rows().size(), c,
+  return minimize_with_chance_constraints(f, p, levels, problem.nominal_rows().size(), c,
                                           d.scaled(start), options);
+}
+
+// The samples level k of the problem's chance constraints lacks at an estimate (0 when its
+// count reaches the level).
+double count_shortfall(const ProbabilityEstimate& e, const ChanceConstraint& k) {
+  const std::size_t nr = e.met.size();
+  const double met = static_cast<double>(k.index < nr ? e.met[k.index] : e.met_all);
+  return std::max(0.0, k.level * static_cast<double>(e.samples) - met);
+}
+
+double total_shortfall(const ProbabilityEstimate& e, const std::vector<ChanceConstraint>& levels) {
+  double s = 0.0;
+  for (const ChanceConstraint& k : levels) s += count_shortfall(e, k);
+  return s;
 }
 
 }  // namespace
@@ -619,9 +634,37 @@ ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const
                                         int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   ChanceSolution out;
-  out.search = chance_search(problem, start, kChanceWidths, threads);
+  const double width = kChanceWidths.back();
+  out.search = chance_search(problem, start, kChanceWidths, problem.chance(), threads);
   out.point = problem.design().point(out.search.z);
-  out.estimate = problem.estimate(out.point, kChanceWidths.back(), threads);
+  out.estimate = problem.estimate(out.point, width, threads);
+  // The search bounds the smoothed probabilities; the verdict counts the samples, and the two
+  // differ by the samples within about a width of a band's edge. A level whose count falls
+  // short is asked again with the shortfall added (plus one sample) by the whole search from the
+  // same start (from the design found, the narrowest stage alone wandered off: COBYLA's first
+  // steps are a tenth of the box); a repair is kept when it lessens the shortfall, at most twice.
+  std::vector<ChanceConstraint> asked = problem.chance();
+  const double n = static_cast<double>(out.estimate.samples);
+  for (int round = 0; round < 2 && n > 0; ++round) {
+    const double before = total_shortfall(out.estimate, problem.chance());
+    if (before <= 0.0) break;
+    for (std::size_t i = 0; i < asked.size(); ++i) {
+      const double short_by = count_shortfall(out.estimate, problem.chance()[i]);
+      if (short_by > 0.0)
+        asked[i].level = std::min(1.0 - 0.5 / n, asked[i].level + (short_by + 1.0) / n);
+    }
+    const ChanceSearchResult again = chance_search(problem, start, kChanceWidths, asked, threads);
+    const DesignPoint x = problem.design().point(again.z);
+    const ProbabilityEstimate e = problem.estimate(x, width, threads);
+    out.search.evaluations += again.evaluations;
+    ++out.repairs;
+    if (total_shortfall(e, problem.chance()) >= before) break;
+    const int evaluations = out.search.evaluations;
+    out.search = again;
+    out.search.evaluations = evaluations;
+    out.point = x;
+    out.estimate = e;
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
@@ -635,7 +678,7 @@ Refinement6dof refine_with_6dof(const ProbabilityProblem& six, const DesignPoint
   const double width = kChanceWidths.back();
   out.at_start = six.estimate(start, width, threads);
   if (!six.chance().empty()) {
-    const ChanceSearchResult r = chance_search(six, start, {width}, threads);
+    const ChanceSearchResult r = chance_search(six, start, {width}, six.chance(), threads);
     out.point = six.design().point(r.z);
     out.evaluations = r.evaluations;
     out.status = r.status;

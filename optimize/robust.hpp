@@ -197,6 +197,9 @@ struct ChanceSolution {
   DesignPoint point;
   ProbabilityEstimate estimate;  ///< at the design, common samples, narrowest width
   ChanceSearchResult search;
+  /// Narrowest stages run again because a level's count fell short of it where the smoothed
+  /// probability met it (with the level raised by the shortfall; kept when it lessened it).
+  int repairs = 0;
   double seconds = 0.0;
 };
 ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const DesignPoint& start,

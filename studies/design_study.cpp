@@ -369,6 +369,11 @@ std::string format_robust_text(const RobustComparison& r, const Display& d) {
         << c.search.evaluations << " candidates x " << r.loop_study.samples
         << " common 2DOF samples (seed " << r.loop_study.seed << "), " << f("%.1f", c.seconds)
         << " s\n";
+    if (c.repairs > 0) {
+      out << "  a level's count fell short where its smoothed probability met it: the search ran "
+          << (c.repairs == 1 ? "once more" : std::to_string(c.repairs) + " more times")
+          << " with the level raised by the shortfall\n";
+    }
   } else {
     out << "\nrobust design (objective max-probability): P(every requirement) under "
         << r.study_source << "\n  search: " << s.search.solver << " (" << s.search.status << "); "

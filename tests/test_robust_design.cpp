@@ -618,6 +618,38 @@ TEST_CASE("chance constraints: a level is met only when every check reaches it",
   CHECK((v.loop_met && v.met == 280 && v.samples == 300));
 }
 
+TEST_CASE("chance constraints: a level the count misses is asked again until the count meets it",
+          "[robust][chance]") {
+  // The second rocket, framework study on 2000 common samples, {apogee: 0.35, static_margin:
+  // 0.8}: the three stages end with the smoothed P(apogee) at its level but 696 of 2000
+  // samples in the band (34.8 %). The verdict counts samples, so the search runs again with the
+  // level raised by the shortfall; it ends with both counts at their levels.
+  // `caliber optimize second_rocket.yaml --set optimization.objective=min-impulse --set
+  // optimization.chance_constraints.apogee=0.35 --set ...static_margin=0.8` (from the nominal
+  // optimum the 6DOF verification corrected).
+  Config file = load_config_file(kSecond);
+  file.optimization.objective = Objective::min_impulse;
+  file.optimization.chance_constraints.apogee = 0.35;
+  file.optimization.chance_constraints.static_margin = 0.80;
+  // No monte_carlo parameters: the framework's study, as the CLI takes it; 200 fresh 6DOF
+  // samples (the fresh check is not what this test is about).
+  file.monte_carlo = MonteCarloConfig{};
+  file.monte_carlo->samples = 200;
+  const OptimizeStudy study = compute_optimize_study(file, true, 2);
+  REQUIRE(study.robust);
+  const ChanceSolution& s = study.robust->chance_solution;
+  INFO("repairs " << s.repairs << ", apogee " << s.estimate.met[0] << ", margin "
+                  << s.estimate.met[1] << " of " << s.estimate.samples);
+  REQUIRE(s.estimate.samples == 2000);
+  CHECK(s.repairs >= 1);
+  CHECK(s.estimate.met[0] >= 700);
+  CHECK(s.estimate.met[1] >= 1600);
+  CHECK_THAT(format_robust_text(*study.robust), Contains("the search ran once more"));
+  // The levels the verdict judges are the file's: the repair raised only its own copy.
+  REQUIRE(study.robust->levels.size() == 2);
+  CHECK(study.robust->levels[0].level == 0.35);
+}
+
 TEST_CASE("chance constraints: the objective they minimise", "[robust][chance]") {
   // Reference: the nominal design's own values. min-impulse: the total impulse over the
   // nominal design's; min-liftoff-mass: the loaded mass over the nominal design's; each plus
