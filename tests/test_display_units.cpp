@@ -48,6 +48,11 @@ TEST_CASE("A Display formats SI values in the user's units with the exact factor
   CHECK(kImperial.given(3000.0, Quantity::length) == "9842.5");
   CHECK(kImperial.given(100.0, Quantity::length) == "328.1");
   CHECK(si.given(3000.0, Quantity::length) == "3000");
+  // Typed values read back as typed; a derived limit (Launch Canada's 10 % of a 2.2 m rocket
+  // on a 102 mm body, 2.1568627450980395 cal) to 6 significant digits.
+  CHECK(si.given(0.95, Quantity::dimensionless) == "0.95");
+  CHECK(si.given(3048.125, Quantity::length) == "3048.125");
+  CHECK(si.given(0.22 / 0.102, Quantity::dimensionless) == "2.15686");
   CHECK(si.with_unit("%.1f", 3000.0, Quantity::length) == "3000.0 m");
   CHECK(kImperial.value(7848.0, Quantity::impulse) == Approx(7848.0 / kPoundForce).epsilon(1e-14));
   CHECK(kImperial.value(21.9, Quantity::mass) == Approx(21.9 / kPound).epsilon(1e-14));
