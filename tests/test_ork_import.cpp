@@ -113,18 +113,27 @@ TEST_CASE("An imported .ork design keeps OpenRocket's masses and airframe", "[or
   // The structure: OpenRocket's own mass of every component, summed (ork_file's test holds
   // that sum against the stored mass); the A8's case from its file's header.
   CHECK(c.rocket.mass.empty == Approx(d.structure_mass() + (0.01635 - 0.00330)).epsilon(1e-9));
-  // The airframe exactly as parsed: the file's nose, tubes and fins, largest diameter as the
-  // reference.
+  // The airframe as parsed: the file's nose, tubes and fins, largest diameter as the reference,
+  // to the 10 significant digits the import writes (NumberStyle::readable: 0.1524 m where the
+  // parse's sums give 0.15239999999999998 m).
+  const auto same = [](double written, double parsed) {
+    return written == Approx(parsed).epsilon(1e-10).margin(0.0);
+  };
   const Airframe a = c.rocket.airframe();
   REQUIRE(a.sections.size() == d.airframe.sections.size());
   for (std::size_t i = 0; i < a.sections.size(); ++i) {
-    CHECK(a.sections[i].length == d.airframe.sections[i].length);
-    CHECK(a.sections[i].fore_diameter == d.airframe.sections[i].fore_diameter);
+    CHECK(same(a.sections[i].length, d.airframe.sections[i].length));
+    CHECK(same(a.sections[i].fore_diameter, d.airframe.sections[i].fore_diameter));
   }
-  CHECK(a.fin_sets.front().root_chord == d.airframe.fin_sets.front().root_chord);
-  CHECK(a.fin_sets.front().position == d.airframe.fin_sets.front().position);
+  CHECK(same(a.fin_sets.front().root_chord, d.airframe.fin_sets.front().root_chord));
+  CHECK(same(a.fin_sets.front().position, d.airframe.fin_sets.front().position));
   CHECK(a.guides.kind == RailGuides::Kind::lug);
-  CHECK(c.rocket.diameter == d.airframe.reference_diameter());
+  CHECK(same(c.rocket.diameter, d.airframe.reference_diameter()));
+  // People read the file: no 17-digit lengths, angles in degrees.
+  CHECK(im.yaml.find("length: 0.1524 m") != std::string::npos);
+  CHECK(im.yaml.find("0.15239999999999998") == std::string::npos);
+  CHECK(im.yaml.find(" rad\n") == std::string::npos);
+  CHECK(im.yaml.find("elevation: ") != std::string::npos);
   // The motor from its designation, its aft end where OpenRocket's mount puts it.
   CHECK(c.motor.name() == "A8");
   CHECK(c.motor_spec.position == Approx(d.motor_mount()->motor_fore_end(0.070) + 0.070));

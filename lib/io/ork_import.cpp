@@ -263,7 +263,8 @@ OrkImport import_ork(const OrkDesign& d, const OrkImportSettings& s) {
   const std::string header = "imported from " + fs::path(d.file).filename().string() + " (" +
                              (d.creator.empty() ? "OpenRocket" : d.creator) + ") by caliber import";
   Config copy = c;
-  out.yaml = write_with_schema([&](ConfigVisitor& v) { describe(v, copy); }, header);
+  out.yaml = write_with_schema([&](ConfigVisitor& v) { describe(v, copy); }, header,
+                               NumberStyle::readable);
   // Read back as any design file is: what the import wrote must load.
   out.config = load_config_text(out.yaml, c.name + ".yaml", fs::absolute(s.output_dir).string());
   return out;

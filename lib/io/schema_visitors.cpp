@@ -7,6 +7,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/numbers.hpp"
+#include "lib/core/units.hpp"
 
 namespace caliber {
 namespace fs = std::filesystem;
@@ -328,7 +329,7 @@ class SchemaReader final : public ConfigVisitor {
 
 class SchemaWriter final : public ConfigVisitor {
  public:
-  explicit SchemaWriter(YAML::Emitter& out) : out_(out) {}
+  SchemaWriter(YAML::Emitter& out, NumberStyle style) : out_(out), style_(style) {}
   Mode mode() const override { return Mode::write; }
 
   void quantity(const FieldInfo& f, double& value, std::optional<double>) override {
@@ -435,7 +436,14 @@ class SchemaWriter final : public ConfigVisitor {
   }
   void require(bool, std::string_view, const std::string&) override {}
 
-  static std::string with_unit(double value, Quantity q) {
+  std::string with_unit(double value, Quantity q) const {
+    if (style_ == NumberStyle::readable) {
+      // %.10g of a finite double reads back within 5e-11 relative.
+      if (q == Quantity::angle) return format_fixed("%.10g", rad_to_deg(value)) + " deg";
+      const std::string_view unit = si_unit(q);
+      const std::string n = format_fixed("%.10g", value);
+      return unit.empty() ? n : n + " " + std::string(unit);
+    }
     const std::string_view unit = si_unit(q);
     return unit.empty() ? format_number(value) : format_number(value) + " " + std::string(unit);
   }
@@ -451,6 +459,7 @@ class SchemaWriter final : public ConfigVisitor {
   }
 
   YAML::Emitter& out_;
+  NumberStyle style_;
   bool pending_map_ = false;
   bool opened_map_ = false;
 };
@@ -732,12 +741,13 @@ void read_with_schema(YamlReader& reader, const YAML::Node& root, const fs::path
   r.finish();
 }
 
-std::string write_with_schema(const Describe& describe, const std::string& header_comment) {
+std::string write_with_schema(const Describe& describe, const std::string& header_comment,
+                              NumberStyle style) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   if (!header_comment.empty()) out << YAML::Comment(header_comment);
   out << YAML::BeginMap;
-  SchemaWriter w(out);
+  SchemaWriter w(out, style);
   describe(w);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

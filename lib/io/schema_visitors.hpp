@@ -23,9 +23,21 @@ using Describe = std::function<void(ConfigVisitor&)>;
 void read_with_schema(YamlReader& reader, const YAML::Node& root,
                       const std::filesystem::path& base_dir, const Describe& describe);
 
-/// The configuration as YAML: every value explicit, numbers exact (shortest round-trip text)
-/// in SI units (angles in rad), so that it reads back to the same configuration.
-std::string write_with_schema(const Describe& describe, const std::string& header_comment);
+/// How write_with_schema writes numbers.
+enum class NumberStyle {
+  /// Shortest round-trip text in SI units (angles in rad): reads back to the same bits
+  /// (config.resolved.yaml).
+  exact,
+  /// 10 significant digits, angles in degrees: a file for people to edit (caliber import),
+  /// within 1e-10 of the values (0.1524 m, not 0.15239999999999998 m; 90 deg, not
+  /// 1.5707963267948966 rad).
+  readable,
+};
+
+/// The configuration as YAML: every value explicit, numbers in `style`, so that it reads back
+/// to the same configuration (exactly, or to 10 digits).
+std::string write_with_schema(const Describe& describe, const std::string& header_comment,
+                              NumberStyle style = NumberStyle::exact);
 
 /// The schema as a Markdown reference: one table per section with key path, type and unit,
 /// default, allowed range or words, and help; conditions of conditional keys.
