@@ -510,20 +510,30 @@ Config ProbabilityProblem::sample_design(const DesignPoint& p) const {
 ProbabilityEstimate ProbabilityProblem::estimate(const DesignPoint& p, double width,
                                                  int threads) const {
   const std::size_t n = static_cast<std::size_t>(study_.samples);
-  std::vector<McSample> flown;
+  // Each sample's margins only (a few numbers, not the whole sample), written by the sample's
+  // index as it finishes.
+  const std::size_t k = graded_.margin_count();
+  std::vector<double> sample_margins(n * k);
+  std::vector<char> flew(n, 0);
   try {
     const MonteCarloRunner runner(sample_design(p), study_);
     std::vector<std::size_t> indices(n);
     std::iota(indices.begin(), indices.end(), std::size_t{0});
-    flown = runner.run(indices, threads, {});
+    runner.run_each(indices, threads, [&](const McSample& s) {
+      if (!s.ok) return;
+      graded_.margins(s.outputs, sample_margins.data() + s.index * k);
+      flew[s.index] = 1;
+    });
   } catch (const SimulationError&) {
     // A design that cannot be built or flown (fins past the body's end, no positive mass):
     // every sample fails, and the estimate counts nothing.
+    std::fill(flew.begin(), flew.end(), 0);
   } catch (const InputError&) {
+    std::fill(flew.begin(), flew.end(), 0);
   }
   const SampleMargins margins = [&](std::size_t i, double* m) {
-    if (flown.empty() || !flown[i].ok) return false;
-    graded_.margins(flown[i].outputs, m);
+    if (!flew[i]) return false;
+    std::copy_n(sample_margins.data() + i * k, k, m);
     return true;
   };
   return estimate_probability(margins, layout_, n, width, threads);
