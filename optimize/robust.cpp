@@ -576,7 +576,13 @@ RobustSolution solve_max_probability(const ProbabilityProblem& problem, const De
   const auto t0 = std::chrono::steady_clock::now();
   const DesignProblem& d = problem.design();
   ProbabilitySearchOptions options;
-  if (solver == SolverKind::multistart) options.multistart = 4;
+  // With the rail elevation free the nominal optimum sits at its steepest bound and the
+  // probability has several local optima: from there alone the second rocket's search ended
+  // at a fresh P(all) of 32.6 %, below the 40.4 % of the rail fixed at 85 deg. The first stage
+  // then also starts from 4 points spread over the box, as multistart does (42.6 %).
+  const std::vector<std::string> names = d.free_names();
+  const bool elevation_free = std::find(names.begin(), names.end(), "elevation") != names.end();
+  if (solver == SolverKind::multistart || elevation_free) options.multistart = 4;
   options.ftol = 0.1 / problem.study().samples;
   const SmoothProbability p = [&](const std::vector<double>& z, double width) {
     return problem.estimate(d.point(z), width, threads).smooth;

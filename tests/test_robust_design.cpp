@@ -698,6 +698,9 @@ TEST_CASE("robust: the rail elevation as a variable of max-probability", "[robus
   const RobustSolution rr = solve_max_probability(pr, rf.point, SolverKind::cobyla, 2);
   INFO("fixed " << rf.estimate.met_all << "/" << n << ", ranged " << rr.estimate.met_all << "/" << n
                 << " at " << rad_to_deg(rr.point.elevation) << " deg");
+  // With the elevation free the first stage also starts from points spread over the box.
+  CHECK_THAT(rr.search.solver, Contains("first from 5 starts"));
+  CHECK_THAT(rf.search.solver, !Contains("starts"));
   CHECK(rr.point.elevation >= deg_to_rad(80.0));
   CHECK(rr.point.elevation <= deg_to_rad(88.0));
   // It can only do as well or better, up to the solver's tolerance: the search maximises the
