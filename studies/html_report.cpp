@@ -27,7 +27,7 @@ const char* const kStyle =
     ".scroll{overflow-x:auto;max-width:100%}"
     "table{border-collapse:collapse;margin:0.6em 0;font-size:14px}"
     "th,td{padding:3px 10px;border-bottom:1px solid #ddd;text-align:right;"
-    "overflow-wrap:anywhere}"
+    "overflow-wrap:break-word}th{white-space:nowrap}"
     "th:first-child,td:first-child{text-align:left}th{background:#f0f0f0}"
     "tr.pass td:last-child{background:#d7f0dd;color:#0b5a23;font-weight:bold}"
     "tr.fail td{background:#fde0de}tr.fail td:last-child{color:#a01010;font-weight:bold}"
@@ -40,8 +40,10 @@ const char* const kStyle =
 
 const auto fixed = format_fixed;
 
+// A value and its unit, joined by a no-break space (U+00A0) so that a narrow column does not
+// put the unit on a line of its own.
 std::string with_unit(double v, const std::string& unit, const char* format = "%.3f") {
-  return fixed(format, v) + (unit.empty() ? "" : " " + unit);
+  return fixed(format, v) + (unit.empty() ? "" : "\u00a0" + unit);
 }
 
 }  // namespace
