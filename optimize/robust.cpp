@@ -655,13 +655,15 @@ ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const
   out.point = problem.design().point(out.search.z);
   out.estimate = problem.estimate(out.point, width, threads);
   // The search bounds the smoothed probabilities; the verdict counts the samples, and the two
-  // differ by the samples within about a width of a band's edge. A level whose count falls
-  // short is asked again with the shortfall added (plus one sample) by the whole search from the
-  // same start (from the design found, the narrowest stage alone wandered off: COBYLA's first
-  // steps are a tenth of the box); a repair is kept when it lessens the shortfall, at most twice.
+  // differ by the samples within about a width of a band's edge. When the search met every
+  // level (smoothed) but a level's count falls short, the level is asked again with the
+  // shortfall added (plus one sample) by the whole search from the same start (from the design
+  // found, the narrowest stage alone wandered off: COBYLA's first steps are a tenth of the box).
+  // A repair is kept when it also meets every smoothed level and the nominal constraints and
+  // lessens the shortfall; at most two. A level out of reach is not repaired: it is reported.
   std::vector<ChanceConstraint> asked = problem.chance();
   const double n = static_cast<double>(out.estimate.samples);
-  for (int round = 0; round < 2 && n > 0; ++round) {
+  for (int round = 0; round < 2 && n > 0 && out.search.feasible; ++round) {
     const double before = total_shortfall(out.estimate, problem.chance());
     if (before <= 0.0) break;
     for (std::size_t i = 0; i < asked.size(); ++i) {
@@ -670,16 +672,18 @@ ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const
         asked[i].level = std::min(1.0 - 0.5 / n, asked[i].level + (short_by + 1.0) / n);
     }
     const ChanceSearchResult again = chance_search(problem, start, kChanceWidths, asked, threads);
+    out.search.evaluations += again.evaluations;
+    ++out.repairs_tried;
+    if (!again.feasible) break;
     const DesignPoint x = problem.design().point(again.z);
     const ProbabilityEstimate e = problem.estimate(x, width, threads);
-    out.search.evaluations += again.evaluations;
-    ++out.repairs;
     if (total_shortfall(e, problem.chance()) >= before) break;
     const int evaluations = out.search.evaluations;
     out.search = again;
     out.search.evaluations = evaluations;
     out.point = x;
     out.estimate = e;
+    ++out.repairs;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

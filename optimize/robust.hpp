@@ -131,9 +131,11 @@ ChanceSearchResult minimize_with_chance_constraints(const SearchObjective& objec
 /// The design problem of the max-probability objective: the design variables of DesignProblem
 /// (impulse, empty mass, fin size D within their ranges); each candidate is flown as N 2DOF
 /// samples of the configuration's monte_carlo study (optimization.samples of them, its seed),
-/// graded by McRequirements (the definition `caliber mc` uses); the requirements the samples do
-/// not grade (max Mach, launch wind, max acceleration, thrust-to-weight, the structure's mass)
-/// stay nominal constraints of the design.
+/// graded by McRequirements (the definition `caliber mc` uses: apogee, margin, max Mach, and
+/// rail-exit speed, max acceleration and thrust-to-weight when required); the requirements the
+/// samples do not grade (the launch-wind case, the structure's mass) stay nominal constraints of
+/// the design, and so do, with chance constraints, the graded ones without a level (unless
+/// `all` has one).
 class ProbabilityProblem {
  public:
   /// Throws InputError when the configuration has no monte_carlo section with parameters, or
@@ -197,9 +199,10 @@ struct ChanceSolution {
   DesignPoint point;
   ProbabilityEstimate estimate;  ///< at the design, common samples, narrowest width
   ChanceSearchResult search;
-  /// Narrowest stages run again because a level's count fell short of it where the smoothed
-  /// probability met it (with the level raised by the shortfall; kept when it lessened it).
-  int repairs = 0;
+  /// Searches run again because a level's count fell short of it where the smoothed
+  /// probability met it (with the level raised by the shortfall): tried, and kept (each kept
+  /// one met every smoothed level and the nominal constraints and lessened the shortfall).
+  int repairs_tried = 0, repairs = 0;
   double seconds = 0.0;
 };
 ChanceSolution solve_chance_constrained(const ProbabilityProblem& problem, const DesignPoint& start,

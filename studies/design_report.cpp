@@ -448,7 +448,7 @@ ReportTable robust_comparison_table(const RobustComparison& r, const Display& d)
     for (const ChanceConstraint& k : r.levels) {
       if (k.index == i) return ">= " + fixed("%.1f %%", 100 * k.level);
     }
-    return r.chance && i < nr ? "at the nominal point" : "";
+    return r.chance && i < nr && !r.all_bounded() ? "at the nominal point" : "";
   };
   for (std::size_t i = 0; i <= nr; ++i) {
     const std::string req = i < nr ? r.requirement_names[i] : "all requirements together";

@@ -279,7 +279,7 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
     chosen = r.refinement->point;
   }
   // Both fresh runs stream to files of their own and are read back, for the summaries and
-  // then twice for the histograms' common bins (the range, then the counts).
+  // then once more for the counts in the histograms' common bins.
   const TemporaryFolder scratch("caliber-fresh");
   const std::filesystem::path dirs[2] = {scratch.path() / "nominal", scratch.path() / "robust"};
   r.nominal = robust_side(p, nominal, r.fresh_study, width, threads, dirs[0]);
@@ -288,10 +288,10 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
   r.apogee_lo = c.requirements.apogee - c.requirements.apogee_tolerance;
   r.apogee_hi = c.requirements.apogee + c.requirements.apogee_tolerance;
   for (int k = 0; k < 2; ++k) {
-    for_each_fresh_apogee(p.sample_design(sides[k]->point), r.fresh_study, dirs[k], [&](double a) {
-      r.apogee_lo = std::min(r.apogee_lo, a);
-      r.apogee_hi = std::max(r.apogee_hi, a);
-    });
+    // The summary's range is over the same samples: those that flew, with an apogee.
+    const OutputStatistics& a = sides[k]->fresh.statistics[kApogee];
+    if (std::isfinite(a.min)) r.apogee_lo = std::min(r.apogee_lo, a.min);
+    if (std::isfinite(a.max)) r.apogee_hi = std::max(r.apogee_hi, a.max);
   }
   const int bins = RobustComparison::kApogeeBins;
   const double bin_width = (r.apogee_hi - r.apogee_lo) / bins;
@@ -369,10 +369,13 @@ std::string format_robust_text(const RobustComparison& r, const Display& d) {
         << c.search.evaluations << " candidates x " << r.loop_study.samples
         << " common 2DOF samples (seed " << r.loop_study.seed << "), " << f("%.1f", c.seconds)
         << " s\n";
-    if (c.repairs > 0) {
+    if (c.repairs_tried > 0) {
       out << "  a level's count fell short where its smoothed probability met it: the search ran "
-          << (c.repairs == 1 ? "once more" : std::to_string(c.repairs) + " more times")
-          << " with the level raised by the shortfall\n";
+          << (c.repairs_tried == 1 ? "once more" : std::to_string(c.repairs_tried) + " more times")
+          << " with the level raised by the shortfall; "
+          << (c.repairs == 0 ? "no repair met every level better, the first design is kept"
+                             : "this design is the repaired one")
+          << "\n";
     }
   } else {
     out << "\nrobust design (objective max-probability): P(every requirement) under "
@@ -391,8 +394,9 @@ std::string format_robust_text(const RobustComparison& r, const Display& d) {
         << " at the 2DOF optimum, " << percent(x.estimate.all()) << " at the refined design\n";
   }
   out << "  the requirements the samples do not grade (the launch-wind case, the structure's "
-         "mass) hold at the "
-      << name << " as nominal constraints\n"
+         "mass)"
+      << (r.chance && !r.all_bounded() ? " and the graded ones without a level" : "")
+      << " hold at the " << name << " as nominal constraints\n"
       << "                                          nominal optimum        " << name << "\n";
   using Q = Quantity;
   const auto variable = [&](const std::string& what, Q q, const char* format, double nominal,

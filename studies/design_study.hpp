@@ -97,6 +97,13 @@ struct RobustComparison {
   Objective objective = Objective::max_probability;  ///< chance constraints: what they minimise
   ChanceSolution chance_solution;
   std::vector<ChanceConstraint> levels;
+  /// A level bounds P(all requirements together): then every graded requirement is bounded by
+  /// it and none stays a nominal constraint.
+  bool all_bounded() const {
+    return std::any_of(levels.begin(), levels.end(), [&](const ChanceConstraint& k) {
+      return k.index >= requirement_names.size();
+    });
+  }
   /// optimization.refine: 6dof: the narrowest stage again on 6DOF samples; the robust side is
   /// then its design.
   std::optional<Refinement6dof> refinement;

@@ -193,8 +193,12 @@ std::vector<std::string> design_verdict_reasons(const DesignJob& job) {
     for (const std::string& n : job.at_bounds) b += " " + n + ";";
     reasons.push_back(b + " widening them may let the design do better.");
   }
-  if (job.mc.samples > 0 && !job.mc.probabilities.empty()) {
-    const RequirementProbability& all = job.mc.probabilities.back();
+  const auto all_row = std::find_if(
+      job.mc.probabilities.begin(), job.mc.probabilities.end(),
+      [](const RequirementProbability& p) { return p.name == "all requirements together"; });
+  if (job.mc.samples > 0 && all_row != job.mc.probabilities.end()) {
+    // (a landing row, when a landing radius is required, follows "all requirements together")
+    const RequirementProbability& all = *all_row;
     reasons.push_back("Monte Carlo robustness check: " + all.name + " in " +
                       fixed("%.1f", 100 * all.probability.estimate) + " % of " +
                       std::to_string(job.mc.samples) + " samples (95 % interval " +

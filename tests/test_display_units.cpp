@@ -52,6 +52,8 @@ TEST_CASE("A Display formats SI values in the user's units with the exact factor
   // on a 102 mm body, 2.1568627450980395 cal) to 6 significant digits.
   CHECK(si.given(0.95, Quantity::dimensionless) == "0.95");
   CHECK(si.given(3048.125, Quantity::length) == "3048.125");
+  CHECK(si.given(12345.6789, Quantity::length) == "12345.6789");
+  CHECK(si.given(0.000123456789, Quantity::length) == "0.000123456789");
   CHECK(si.given(0.22 / 0.102, Quantity::dimensionless) == "2.15686");
   CHECK(si.with_unit("%.1f", 3000.0, Quantity::length) == "3000.0 m");
   CHECK(kImperial.value(7848.0, Quantity::impulse) == Approx(7848.0 / kPoundForce).epsilon(1e-14));

@@ -560,6 +560,15 @@ TEST_CASE("A sample records its max Mach and thrust-to-weight, and P(all) counts
     mach.push_back(s.outputs[kMaxMach]);
   }
   std::sort(mach.begin(), mach.end());
+  // A band wide enough for every apogee and margin of the thrust study: only Mach decides.
+  design.requirements.apogee_tolerance = 5000.0;
+  design.requirements.static_margin_min = -100.0;
+  design.requirements.static_margin_max.reset();
+  design.requirements.min_rail_exit_speed.reset();
+  design.requirements.max_acceleration.reset();
+  design.requirements.min_thrust_to_weight.reset();
+  design.requirements.max_mach = 10.0;
+  const McSummary loose = summarise_monte_carlo(design, mc, runner.input_names(), flown);
   design.requirements.max_mach = mach[11];
   const McSummary m = summarise_monte_carlo(design, mc, runner.input_names(), flown);
   const McRequirements g(design.requirements);
@@ -568,7 +577,10 @@ TEST_CASE("A sample records its max Mach and thrust-to-weight, and P(all) counts
   CHECK(m.probabilities[at].met == 12);
   const RequirementProbability& all = m.probabilities[g.size()];
   CHECK(all.name == "all requirements together");
-  CHECK(all.met <= 12);
+  // Without the Mach limit every sample meets everything; with it, exactly the 12 below it.
+  CHECK(loose.probabilities[g.size()].met == 24);
+  CHECK(all.met == 12);
+  CHECK(m.probabilities[0].met == loose.probabilities[0].met);  // the apogee's own, unchanged
 }
 
 TEST_CASE("A temporary folder is private to the run and goes with everything in it", "[outputs]") {

@@ -114,10 +114,10 @@ TEST_CASE("An imported .ork design keeps OpenRocket's masses and airframe", "[or
   // that sum against the stored mass); the A8's case from its file's header.
   CHECK(c.rocket.mass.empty == Approx(d.structure_mass() + (0.01635 - 0.00330)).epsilon(1e-9));
   // The airframe as parsed: the file's nose, tubes and fins, largest diameter as the reference,
-  // to the 10 significant digits the import writes (NumberStyle::readable: 0.1524 m where the
-  // parse's sums give 0.15239999999999998 m).
+  // to the 15 significant digits the import writes (NumberStyle::readable: 0.1524 m where the
+  // parse's sums give 0.15239999999999998 m; %.15g reads back within 5e-16 relative).
   const auto same = [](double written, double parsed) {
-    return written == Approx(parsed).epsilon(1e-10).margin(0.0);
+    return written == Approx(parsed).epsilon(1e-15).margin(0.0);
   };
   const Airframe a = c.rocket.airframe();
   REQUIRE(a.sections.size() == d.airframe.sections.size());
@@ -129,6 +129,10 @@ TEST_CASE("An imported .ork design keeps OpenRocket's masses and airframe", "[or
   CHECK(same(a.fin_sets.front().position, d.airframe.fin_sets.front().position));
   CHECK(a.guides.kind == RailGuides::Kind::lug);
   CHECK(same(c.rocket.diameter, d.airframe.reference_diameter()));
+  // Its fins end flush with the aft end (0.2778 + 0.0508 = 0.1 + 0.1524 + 0.0762 m): the
+  // rounded text keeps them on the body within the check's 1e-12 m.
+  CHECK(std::abs(a.fin_sets.front().position + a.fin_sets.front().root_chord - c.rocket.length) <
+        1e-12);
   // People read the file: no 17-digit lengths, angles in degrees.
   CHECK(im.yaml.find("length: 0.1524 m") != std::string::npos);
   CHECK(im.yaml.find("0.15239999999999998") == std::string::npos);

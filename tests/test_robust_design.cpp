@@ -3,6 +3,7 @@
 // known in closed form, bit-identical results for 1 and 2 threads, the in-loop count against
 // `caliber mc`'s own grading of the same samples, and the robust design of the second rocket
 // against its nominal optimum in a fresh Monte Carlo with another seed.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -648,6 +649,36 @@ TEST_CASE("chance constraints: a level the count misses is asked again until the
   // The levels the verdict judges are the file's: the repair raised only its own copy.
   REQUIRE(study.robust->levels.size() == 2);
   CHECK(study.robust->levels[0].level == 0.35);
+}
+
+TEST_CASE("robust: which requirements stay nominal constraints", "[robust][chance]") {
+  // Reference: the grading (McRequirements) and the rule of ProbabilityProblem: max-probability
+  // grades every requirement of a flight (max Mach included) by the samples; chance constraints
+  // keep the graded ones without a level nominal, unless `all` has a level. The launch-wind
+  // case and the structure's mass are never graded.
+  const auto nominal_kinds = [](const Config& c) {
+    const ProbabilityProblem p(c);
+    std::vector<Requirement::Kind> kinds;
+    for (std::size_t i : p.nominal_rows()) kinds.push_back(p.design().requirements()[i].kind);
+    return kinds;
+  };
+  const auto has = [](const std::vector<Requirement::Kind>& v, Requirement::Kind k) {
+    return std::find(v.begin(), v.end(), k) != v.end();
+  };
+  Config c = second_with_study(20);
+  std::vector<Requirement::Kind> k = nominal_kinds(c);
+  CHECK_FALSE(has(k, Requirement::Kind::max_mach));
+  CHECK_FALSE(has(k, Requirement::Kind::apogee));
+  c.optimization.objective = Objective::min_impulse;
+  c.optimization.chance_constraints.apogee = 0.5;
+  k = nominal_kinds(c);
+  CHECK(has(k, Requirement::Kind::max_mach));
+  CHECK(has(k, Requirement::Kind::margin_min));
+  CHECK_FALSE(has(k, Requirement::Kind::apogee));
+  c.optimization.chance_constraints.all = 0.2;
+  k = nominal_kinds(c);
+  CHECK_FALSE(has(k, Requirement::Kind::max_mach));
+  CHECK_FALSE(has(k, Requirement::Kind::margin_min));
 }
 
 TEST_CASE("chance constraints: the objective they minimise", "[robust][chance]") {

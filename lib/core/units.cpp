@@ -251,15 +251,19 @@ std::string Display::with_unit(const char* format, double x, Quantity q) const {
 
 std::string Display::given(double x, Quantity q) const {
   if (!(si() || unit(q) == si_unit(q))) return format_fixed("%.1f", value(x, q));
-  // A value typed in a file reads back as typed ("3000", "0.95"); one a rule derived (Launch
-  // Canada's 10 % of the length in calibers, 2.1568627450980395) is shown to 6 digits.
+  // A value typed in a file reads back as typed ("3000", "0.95", "12345.6789"); one a rule
+  // derived (Launch Canada's 10 % of the length in calibers, 2.1568627450980395: 15 to 17
+  // significant digits) is shown to 6.
   const std::string exact = format_number(x);
-  std::size_t digits = 0;
+  std::size_t significant = 0;
+  bool leading = true;
   for (char ch : exact) {
     if (ch == 'e' || ch == 'E') break;
-    digits += ch >= '0' && ch <= '9';
+    if (ch < '0' || ch > '9') continue;
+    leading = leading && ch == '0';
+    if (!leading) ++significant;
   }
-  return digits <= 8 ? exact : format_fixed("%.6g", x);
+  return significant <= 12 ? exact : format_fixed("%.6g", x);
 }
 
 namespace {

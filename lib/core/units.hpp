@@ -67,8 +67,8 @@ class Display {
   /// The number and its unit ("9842.5 ft"; the number alone for dimensionless).
   std::string with_unit(const char* format, double si, Quantity q) const;
   /// A value as given (a requirement's limit): the shortest exact text in SI ("3000"; 6
-  /// significant digits when that text has more than 8, a value a rule derived), one decimal in
-  /// imperial ("9842.5"), which converted values never end in exactly.
+  /// significant digits when that text has more than 12, a value a rule derived), one decimal
+  /// in imperial ("9842.5"), which converted values never end in exactly.
   std::string given(double si, Quantity q) const;
   /// The unit shown for a value written in the SI unit `si` ("m/s" -> "ft/s", "J" -> "ft lbf");
   /// `si` itself when it is none of the quantities' SI units ("cal", "deg", "%").

@@ -938,7 +938,8 @@ void describe_optimization(ConfigVisitor& v, OptimizationConfig& o, const Requir
   optional_section(v,
                    {"elevation",
                     "bounds of the rail elevation as a design variable (absent: rail.elevation "
-                    "stays as given)"},
+                    "stays as given); max-probability then starts its first stage from 5 "
+                    "points, as multistart"},
                    o.elevation, [](ConfigVisitor& v, VariableRange& r) {
                      // As rail.elevation: above the horizon, at most vertical.
                      v.quantity({"min", "lowest rail elevation", Quantity::angle, "deg",

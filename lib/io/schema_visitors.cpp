@@ -438,10 +438,13 @@ class SchemaWriter final : public ConfigVisitor {
 
   std::string with_unit(double value, Quantity q) const {
     if (style_ == NumberStyle::readable) {
-      // %.10g of a finite double reads back within 5e-11 relative.
-      if (q == Quantity::angle) return format_fixed("%.10g", rad_to_deg(value)) + " deg";
+      // %.15g of a finite double reads back within 5e-16 relative, so that sums of lengths
+      // (a fin flush with the aft end) stay within the checks' 1e-12 m, while the decimals a
+      // design was typed in show as typed (0.1524, where the parse's sums give
+      // 0.15239999999999998).
+      if (q == Quantity::angle) return format_fixed("%.15g", rad_to_deg(value)) + " deg";
       const std::string_view unit = si_unit(q);
-      const std::string n = format_fixed("%.10g", value);
+      const std::string n = format_fixed("%.15g", value);
       return unit.empty() ? n : n + " " + std::string(unit);
     }
     const std::string_view unit = si_unit(q);

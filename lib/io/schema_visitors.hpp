@@ -28,14 +28,14 @@ enum class NumberStyle {
   /// Shortest round-trip text in SI units (angles in rad): reads back to the same bits
   /// (config.resolved.yaml).
   exact,
-  /// 10 significant digits, angles in degrees: a file for people to edit (caliber import),
-  /// within 1e-10 of the values (0.1524 m, not 0.15239999999999998 m; 90 deg, not
+  /// 15 significant digits, angles in degrees: a file for people to edit (caliber import),
+  /// within 5e-16 of the values (0.1524 m, not 0.15239999999999998 m; 90 deg, not
   /// 1.5707963267948966 rad).
   readable,
 };
 
 /// The configuration as YAML: every value explicit, numbers in `style`, so that it reads back
-/// to the same configuration (exactly, or to 10 digits).
+/// to the same configuration (exactly, or to 15 digits).
 std::string write_with_schema(const Describe& describe, const std::string& header_comment,
                               NumberStyle style = NumberStyle::exact);
 
