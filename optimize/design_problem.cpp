@@ -496,7 +496,7 @@ DesignEvaluation DesignProblem::evaluate(const DesignPoint& p) const {
   e.thrust = c.motor.average_thrust();
   e.burn_time = c.motor.burn_time();
   e.propellant_mass = c.motor.propellant_mass();
-  e.thrust_to_weight = e.thrust / (e.liftoff_mass * c.site.gravity);
+  e.thrust_to_weight = thrust_to_weight(e.thrust, e.liftoff_mass, c.site.gravity);
   e.structure_slack = slack.slack;
   if (c.rocket.mass.fin_density) {
     const FinConfig& f = c.rocket.fins;

@@ -633,9 +633,8 @@ ChanceSearchResult chance_search(const ProbabilityProblem& problem, const Design
 // The samples level k of the problem's chance constraints lacks at an estimate (0 when its
 // count reaches the level).
 double count_shortfall(const ProbabilityEstimate& e, const ChanceConstraint& k) {
-  const std::size_t nr = e.met.size();
-  const double met = static_cast<double>(k.index < nr ? e.met[k.index] : e.met_all);
-  return std::max(0.0, k.level * static_cast<double>(e.samples) - met);
+  return std::max(
+      0.0, k.level * static_cast<double>(e.samples) - static_cast<double>(e.met_of(k.index)));
 }
 
 double total_shortfall(const ProbabilityEstimate& e, const std::vector<ChanceConstraint>& levels) {

@@ -47,6 +47,9 @@ struct ProbabilityEstimate {
   /// constraints' surrogate of P(requirement met)).
   std::vector<double> smooth_of;
   Probability all() const { return wilson_interval(met_all, samples); }
+  /// The count of requirement i, or of all together for i = met.size() (a chance constraint's
+  /// index).
+  long met_of(std::size_t i) const { return i < met.size() ? met[i] : met_all; }
   Probability of(std::size_t i) const { return wilson_interval(met[i], samples); }
 };
 

@@ -3,6 +3,13 @@
 
 namespace caliber {
 
+/// The requirement's thrust-to-weight: a motor's average thrust [N] over the lift-off weight
+/// (mass [kg] times the site's gravity [m/s^2]). The design problem and the Monte Carlo's
+/// samples both take it from here.
+inline double thrust_to_weight(double average_thrust, double liftoff_mass, double gravity) {
+  return average_thrust / (liftoff_mass * gravity);
+}
+
 /// Summary of one flight from lift-off to apogee. Altitudes are above the launch site.
 struct FlightResult {
   double apogee = 0.0;            ///< [m] above the site

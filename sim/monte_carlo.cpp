@@ -377,16 +377,6 @@ PointMassVehicle MonteCarloRunner::vehicle_2dof(const Config& c, const std::arra
   return v;
 }
 
-namespace {
-
-// The sample's average thrust over its lift-off weight (the requirement's definition,
-// optimize/design_problem.cpp).
-double thrust_to_weight(const Config& c, const FlightResult& f) {
-  return c.motor.average_thrust() / (f.liftoff_mass * c.site.gravity);
-}
-
-}  // namespace
-
 McSample MonteCarloRunner::run_sample(std::size_t index) const {
   Scratch scratch(design_, sampled_);
   return fly(index, scratch);
@@ -419,7 +409,7 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
                    f.static_margin_max,
                    r.max_alpha,
                    f.max_mach,
-                   thrust_to_weight(c, f)};
+                   thrust_to_weight(c.motor.average_thrust(), f.liftoff_mass, c.site.gravity)};
       if (r.max_mach_beyond_tables > 0.0) {
         std::ostringstream msg;
         msg << "left the aerodynamic tables (Mach " << r.max_mach_beyond_tables
@@ -445,7 +435,7 @@ McSample MonteCarloRunner::fly(std::size_t index, Scratch& scratch) const {
                    f.static_margin_max,
                    f.rail_exit_alpha,
                    f.max_mach,
-                   thrust_to_weight(c, f)};
+                   thrust_to_weight(c.motor.average_thrust(), f.liftoff_mass, c.site.gravity)};
     }
     for (int k = kFirstLandingOutput; k < kMcOutputCount; ++k) s.outputs[k] = NAN;
     if (descent) {

@@ -193,19 +193,10 @@ std::string run_derive_study(const Config& c, int ni, int nm, const std::filesys
 
 namespace {
 
-// A design's fresh Monte Carlo, `caliber mc`'s summary of the study's samples: they stream to
-// samples.csv in `dir` and the statistics are read back from there, so that memory does not
-// grow with the sample count.
-McSummary fresh_monte_carlo(const Config& design, const MonteCarloConfig& study, int threads,
-                            const std::filesystem::path& dir) {
-  return fly_and_summarise(MonteCarloRunner(design, study), threads, dir);
-}
-
-// Calls `visit` with the apogee of every successful sample of the fresh run in `dir`.
-void for_each_fresh_apogee(const Config& design, const MonteCarloConfig& study,
-                           const std::filesystem::path& dir,
+// Calls `visit` with the apogee of every successful sample of the run in `dir` (as
+// fly_and_summarise wrote it).
+void for_each_fresh_apogee(const MonteCarloRunner& runner, const std::filesystem::path& dir,
                            const std::function<void(double)>& visit) {
-  const MonteCarloRunner runner(design, study);
   for_each_mc_sample(dir / "samples.csv", runner, [&](const McSample& m) {
     if (m.ok && std::isfinite(m.outputs[kApogee])) visit(m.outputs[kApogee]);
   });
@@ -219,8 +210,11 @@ const Probability& all_together(const McSummary& m) {
   throw SimulationError("the Monte Carlo summary has no probability of every requirement", 0.0);
 }
 
+// One side of the comparison: its in-loop estimate, its nominal apogee, and the fresh Monte
+// Carlo of `fresh` (a runner of the design at x), streamed to samples.csv in `dir` and
+// summarised from there, as `caliber mc` is, so that memory does not grow with the samples.
 RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
-                             const MonteCarloConfig& fresh, double width, int threads,
+                             const MonteCarloRunner& fresh, double width, int threads,
                              const std::filesystem::path& dir) {
   RobustDesignSide side;
   side.point = x;
@@ -230,7 +224,7 @@ RobustDesignSide robust_side(const ProbabilityProblem& p, const DesignPoint& x,
   } catch (const SimulationError&) {
     // No nominal flight: the apogee stays NaN and is printed so.
   }
-  side.fresh = fresh_monte_carlo(p.sample_design(x), fresh, threads, dir);
+  side.fresh = fly_and_summarise(fresh, threads, dir);
   const Probability& f = all_together(side.fresh);
   const double loop = side.in_loop.all().estimate;
   side.disagrees = loop < f.low || loop > f.high;
@@ -282,8 +276,10 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
   // then once more for the counts in the histograms' common bins.
   const TemporaryFolder scratch("caliber-fresh");
   const std::filesystem::path dirs[2] = {scratch.path() / "nominal", scratch.path() / "robust"};
-  r.nominal = robust_side(p, nominal, r.fresh_study, width, threads, dirs[0]);
-  r.robust = robust_side(p, chosen, r.fresh_study, width, threads, dirs[1]);
+  const MonteCarloRunner fresh[2] = {MonteCarloRunner(p.sample_design(nominal), r.fresh_study),
+                                     MonteCarloRunner(p.sample_design(chosen), r.fresh_study)};
+  r.nominal = robust_side(p, nominal, fresh[0], width, threads, dirs[0]);
+  r.robust = robust_side(p, chosen, fresh[1], width, threads, dirs[1]);
   RobustDesignSide* sides[2] = {&r.nominal, &r.robust};
   r.apogee_lo = c.requirements.apogee - c.requirements.apogee_tolerance;
   r.apogee_hi = c.requirements.apogee + c.requirements.apogee_tolerance;
@@ -299,7 +295,7 @@ RobustComparison compute_robust_comparison(const Config& c, const DesignPoint& n
     // Bin b is [lo + b width, lo + (b + 1) width), the highest apogee in the last.
     std::vector<long>& n = sides[k]->apogee_bins;
     n.assign(static_cast<std::size_t>(bins), 0);
-    for_each_fresh_apogee(p.sample_design(sides[k]->point), r.fresh_study, dirs[k], [&](double a) {
+    for_each_fresh_apogee(fresh[k], dirs[k], [&](double a) {
       const int b = std::min(bins - 1, static_cast<int>((a - r.apogee_lo) / bin_width));
       ++n[static_cast<std::size_t>(std::max(0, b))];
       ++sides[k]->binned;
@@ -344,7 +340,7 @@ std::vector<ChanceVerdict> chance_verdicts(const RobustComparison& r) {
     // The samples the design was chosen on: the 6DOF refinement's when it ran.
     const ProbabilityEstimate& e = r.refinement ? r.refinement->estimate : r.robust.in_loop;
     v.samples = e.samples;
-    v.met = k.index < nr ? e.met[k.index] : e.met_all;
+    v.met = e.met_of(k.index);
     v.fresh = k.index < nr ? r.robust.fresh.probabilities[k.index].probability
                            : all_together(r.robust.fresh);
     v.loop_met = static_cast<double>(v.met) >= k.level * static_cast<double>(v.samples);

@@ -1011,20 +1011,31 @@ std::string run_monte_carlo(
   return run_monte_carlo_run(design, study, settings, dir, gather).text;
 }
 
-McSummary fly_and_summarise(const MonteCarloRunner& runner, int threads,
-                            const std::filesystem::path& dir) {
-  McRunSettings settings;
-  settings.threads = threads;
-  settings.progress = false;
-  const FlownSamples flown = fly_samples(runner, settings, dir, {});
+namespace {
+
+// The statistics of the samples in dir/samples.csv, flown and resumed alike, exactly as
+// written, with the run's counts and time.
+McSummary summarise_samples_file(const MonteCarloRunner& runner, const std::filesystem::path& dir,
+                                 const FlownSamples& flown) {
   McSummary summary =
       summarise_monte_carlo(runner.design(), runner.study(), runner.input_names(),
                             [&](const std::function<void(const McSample&)>& visit) {
                               for_each_mc_sample(dir / "samples.csv", runner, visit);
                             });
   summary.flown = flown.flown;
+  summary.resumed = flown.resumed;
   summary.seconds = flown.seconds;
   return summary;
+}
+
+}  // namespace
+
+McSummary fly_and_summarise(const MonteCarloRunner& runner, int threads,
+                            const std::filesystem::path& dir) {
+  McRunSettings settings;
+  settings.threads = threads;
+  settings.progress = false;
+  return summarise_samples_file(runner, dir, fly_samples(runner, settings, dir, {}));
 }
 
 McRun run_monte_carlo_run(
@@ -1034,15 +1045,7 @@ McRun run_monte_carlo_run(
   const MonteCarloRunner runner(design, study);
   const FlownSamples flown = fly_samples(runner, settings, dir, gather);
   if (settings.rank != 0) return {};
-  // From the file: the samples flown and resumed alike, exactly as written.
-  const std::filesystem::path samples_file = dir / "samples.csv";
-  McSummary summary = summarise_monte_carlo(design, study, runner.input_names(),
-                                            [&](const std::function<void(const McSample&)>& visit) {
-                                              for_each_mc_sample(samples_file, runner, visit);
-                                            });
-  summary.flown = flown.flown;
-  summary.resumed = flown.resumed;
-  summary.seconds = flown.seconds;
+  McSummary summary = summarise_samples_file(runner, dir, flown);
   write_text_file(dir / "summary.csv", mc_summary_csv(summary));
   write_text_file(dir / "summary.json", mc_summary_json(summary));
   write_text_file(dir / "config.resolved.yaml", resolved_config_yaml(design));
